@@ -1,0 +1,1 @@
+"""Analysis of impact records: tables, theory curves, fits, figures. Works on records only."""

@@ -1,0 +1,68 @@
+"""The model A disk: triangular-lattice sites with |r| <= R d0 and nearest-neighbour bonds.
+
+A site (i, j) sits at x = (i + j/2) d0, y = (sqrt(3)/2) j d0, so |r|^2 = (i^2 + i j + j^2) d0^2
+is an integer and the disk is cut without rounding. One bond direction lies along x: the
+rows of the lattice are parallel to the wall, and the lowest row is a short flat facet.
+"""
+
+from dataclasses import dataclass
+import math
+
+import numpy as np
+
+# The three bond directions (the other three are their negatives).
+BOND_STEPS = ((1, 0), (0, 1), (-1, 1))
+SITE_AREA = math.sqrt(3.0) / 2.0  # d0^2 per site
+
+
+@dataclass(frozen=True)
+class LatticeDisk:
+    """Sites (N, 2) in d0 centred on a site at the origin, bonds (M, 2) as 0-based index pairs."""
+
+    radius: int
+    positions: np.ndarray
+    bonds: np.ndarray
+
+    @property
+    def n_points(self):
+        return len(self.positions)
+
+    @property
+    def rim_depth(self):
+        """Distance from the centre down to the lowest site, d0."""
+        return -float(self.positions[:, 1].min())
+
+    def coordination(self):
+        """Bonds per site."""
+        return np.bincount(self.bonds.ravel(), minlength=self.n_points)
+
+
+def lattice_indices(radius):
+    """Integer lattice coordinates (i, j) of every site with i^2 + i j + j^2 <= radius^2."""
+    span = int(math.ceil(2 * radius / math.sqrt(3))) + 1
+    i, j = np.meshgrid(np.arange(-2 * span, 2 * span + 1), np.arange(-span, span + 1), indexing="ij")
+    inside = i * i + i * j + j * j <= radius * radius
+    order = np.lexsort((i[inside], j[inside]))  # row by row, bottom to top
+    return np.column_stack((i[inside][order], j[inside][order]))
+
+
+def build_disk(radius):
+    """The model A disk of integer `radius` (d0)."""
+    if not isinstance(radius, (int, np.integer)) or radius < 1:
+        raise ValueError(f"radius must be a positive integer (d0), got {radius!r}")
+    ij = lattice_indices(int(radius))
+    index = {tuple(site): n for n, site in enumerate(ij.tolist())}
+    bonds = [
+        (n, index[(i + di, j + dj)])
+        for n, (i, j) in enumerate(ij.tolist())
+        for di, dj in BOND_STEPS
+        if (i + di, j + dj) in index
+    ]
+    positions = np.column_stack((ij[:, 0] + 0.5 * ij[:, 1], (math.sqrt(3.0) / 2.0) * ij[:, 1]))
+    return LatticeDisk(int(radius), positions, np.asarray(bonds, dtype=np.int64).reshape(-1, 2))
+
+
+def spring_energy(positions, bonds, spring_constant=1.0, rest_length=1.0):
+    """Total spring energy sum kappa/2 (|r_i - r_j| - d0)^2, in kappa d0^2."""
+    stretch = np.linalg.norm(positions[bonds[:, 0]] - positions[bonds[:, 1]], axis=1) - rest_length
+    return 0.5 * spring_constant * float(np.sum(stretch**2))

@@ -1,0 +1,56 @@
+"""The `diskimpact` command line: one JSON record out, bad input refused with exit status 2."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from diskimpact.cli import main
+from diskimpact.record import REQUIRED_KEYS
+
+CLI = Path(sys.prefix) / "bin" / "diskimpact"
+
+BAD_INPUTS = {
+    "zero velocity": ["--model", "A", "--velocity", "0"],
+    "negative velocity": ["--model", "A", "--velocity", "-0.1"],
+    "negative temperature": ["--model", "A", "--velocity", "0.1", "--temperature", "-0.01"],
+    "disk too small": ["--model", "A", "--velocity", "0.1", "--radius", "2"],
+    "zero time step": ["--model", "A", "--velocity", "0.1", "--dt", "0"],
+    "negative time step": ["--model", "A", "--velocity", "0.1", "--dt", "-1e-3"],
+    "unknown model": ["--model", "C", "--velocity", "0.1"],
+    "velocity not a number": ["--model", "A", "--velocity", "fast"],
+    "unknown wall": ["--model", "A", "--velocity", "0.1", "--wall-form", "hard"],
+}
+
+
+@pytest.mark.parametrize("args", BAD_INPUTS.values(), ids=BAD_INPUTS.keys())
+def test_bad_input_exits_2_with_one_message_and_writes_nothing(args, tmp_path, capsys):
+    out = tmp_path / "record.json"
+    status = main(["impact", *args, "--out", str(out)])
+    captured = capsys.readouterr()
+    assert status == 2
+    assert captured.out == ""
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("diskimpact: error:")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_impact_prints_and_writes_one_record(tmp_path):
+    out = tmp_path / "run.json"
+    result = subprocess.run([str(CLI), "impact", "--model", "A", "--radius", "5", "--velocity", "0.1",
+                             "--out", str(out)], capture_output=True, text=True, check=True)
+    printed = json.loads(result.stdout)
+    written = json.loads(out.read_text())
+    assert printed == written
+    assert all(key in written for key in REQUIRED_KEYS)
+    assert written["model"] == "A" and written["params"]["radius"] == 5
+    assert 0 < written["cor"] < 1
+    assert (tmp_path / written["outputs"]["series"]).exists()
+
+
+def test_prepare_writes_files_the_deck_reads(tmp_path, capsys):
+    assert main(["prepare", "--radius", "7", "--dir", str(tmp_path)]) == 0
+    assert (tmp_path / "disk_R7.data").exists() and (tmp_path / "wall.table").exists()
+    assert "lmp -in lammps_inputs/impact_A.lmp" in capsys.readouterr().out

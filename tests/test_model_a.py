@@ -1,0 +1,120 @@
+"""Model A through the LAMMPS deck: conservation, COR behaviour, determinism, failure modes."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from diskimpact.errors import ContactNotOverError, InstabilityError
+from diskimpact.lammps_driver import DECK, deck_variables, lammps_class, run_impact
+from diskimpact.lammps_files import write_disk_data, write_wall_table
+from diskimpact.lattice import build_disk
+
+LMP = Path(sys.prefix) / "bin" / "lmp"
+
+
+@pytest.mark.parametrize("velocity", [0.01, 0.1])
+def test_energy_conserved_during_contact(small_scene, velocity):
+    record = run_impact(small_scene(impact_velocity=velocity))
+    assert record.energy_drift_max <= 1e-5
+    assert abs(record.energy_drift) <= 1e-5
+
+
+def test_cor_below_one_and_approaches_one_as_velocity_falls(small_scene):
+    # On this 127-point disk the COR is not monotonic above 0.05 c (few, coarse modes),
+    # so the low-velocity limit is what is checked here.
+    cors = [run_impact(small_scene(impact_velocity=v)).cor for v in (0.2, 0.03, 0.01, 0.003, 0.001)]
+    assert all(0 < e < 1 for e in cors), cors
+    assert cors[1:] == sorted(cors[1:]), f"COR should rise as v falls: {cors}"
+    assert cors[-1] > 0.999
+
+
+def test_same_seed_gives_the_same_record(small_scene):
+    scene = small_scene(impact_velocity=0.05, temperature=0.01, seed=11)
+    first, second = run_impact(scene), run_impact(scene)
+    assert first.cor == second.cor
+    assert first.steps == second.steps
+    assert first.max_compression == second.max_compression
+    other = run_impact(scene.with_(seed=12))
+    assert other.cor != first.cor
+
+
+def test_thermal_start_has_requested_temperature_and_no_net_motion(small_scene, tmp_path):
+    disk = build_disk(8)
+    scene = small_scene(radius=8, impact_velocity=0.05, temperature=0.02, seed=5, max_steps=1)
+    write_disk_data(tmp_path / "disk.data", disk)
+    write_wall_table(tmp_path / "wall.table", scene.wall_decay, scene.wall_strength)
+    args = ["-nocite", "-log", "none", "-screen", "none"]
+    variables = deck_variables(scene, tmp_path / "disk.data", tmp_path / "wall.table", tmp_path / "x")
+    variables["maxsteps"] = "0"
+    for name, value in variables.items():
+        args += ["-var", name, value]
+    lmp = lammps_class()(cmdargs=args)
+    lmp.file(str(DECK))
+    x = lmp.numpy.extract_atom("x")[:, :2].copy()
+    v = lmp.numpy.extract_atom("v")[:, :2].copy()
+    lmp.close()
+    assert np.allclose(v.mean(axis=0), [0.0, -0.05], atol=1e-12)
+    internal = v - v.mean(axis=0)
+    relative = x - x.mean(axis=0)
+    angular = np.sum(relative[:, 0] * internal[:, 1] - relative[:, 1] * internal[:, 0])
+    assert abs(angular) < 1e-10
+    dof = 2 * len(x) - 2
+    assert np.sum(internal**2) / dof == pytest.approx(0.02, rel=1e-9)
+
+
+def test_deck_alone_and_driver_agree(small_scene, tmp_path):
+    scene = small_scene(impact_velocity=0.07)
+    record = run_impact(scene)
+    write_disk_data(tmp_path / "disk.data", build_disk(scene.radius))
+    write_wall_table(tmp_path / "wall.table", scene.wall_decay, scene.wall_strength)
+    command = [str(LMP), "-in", str(DECK), "-log", "none", "-var", "v", "0.07",
+               "-var", "datafile", str(tmp_path / "disk.data"),
+               "-var", "tablefile", str(tmp_path / "wall.table")]
+    output = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, check=True).stdout
+    line = next(line for line in output.splitlines() if line.startswith("DISKIMPACT"))
+    fields = line.split()
+    deck_cor = float(fields[fields.index("cor") + 1])
+    assert deck_cor == pytest.approx(record.cor, abs=1e-6)
+
+
+def test_wall_table_matches_exact_exponential(small_scene):
+    table = run_impact(small_scene(impact_velocity=0.1))
+    exact = run_impact(small_scene(impact_velocity=0.1, wall_form="lepton"))
+    assert abs(table.cor - exact.cor) < 5e-5
+    assert table.contact_time == pytest.approx(exact.contact_time, rel=1e-3)
+
+
+def test_start_gap_is_far_enough(small_scene):
+    default = run_impact(small_scene(impact_velocity=0.05))
+    farther = run_impact(small_scene(impact_velocity=0.05, gap_tolerance=1e-10))
+    assert farther.params["gap"] > default.params["gap"]
+    assert abs(default.cor - farther.cor) < 1e-5
+
+
+def test_contact_time_and_compression_grow_with_radius(small_scene):
+    small = run_impact(small_scene(radius=5, impact_velocity=0.1))
+    large = run_impact(small_scene(radius=9, impact_velocity=0.1))
+    assert large.contact_time_lattice > small.contact_time_lattice
+    assert 0 < small.max_compression < 0.5 and 0 < large.max_compression < 0.5
+
+
+def test_too_large_time_step_stops_with_an_error(small_scene):
+    with pytest.raises(InstabilityError):
+        run_impact(small_scene(impact_velocity=0.1, dt=0.5))
+
+
+def test_step_budget_exhausted_is_an_error_not_a_cor(small_scene):
+    with pytest.raises(ContactNotOverError):
+        run_impact(small_scene(impact_velocity=0.1, max_steps=2000))
+
+
+def test_outputs_written_beside_the_record(small_scene, tmp_path):
+    record = run_impact(small_scene(impact_velocity=0.1), out_prefix=tmp_path / "run")
+    series = np.load(tmp_path / record.outputs["series"])
+    assert series["final_positions"].shape == (record.params["n_points"], 2)
+    assert series["time"].shape == series["force"].shape == series["compression"].shape
+    assert series["compression"].max() == pytest.approx(record.max_compression)
+    assert (tmp_path / record.outputs["final_data"]).exists()
