@@ -153,6 +153,7 @@ def _build_record(scene, disk, result, series, wall_seconds, lammps_version):
         "gap_formula": gap_for(scene.impact_velocity, scene.wall_decay, scene.wall_strength,
                                scene.gap_tolerance),
         "integrator": "velocity Verlet (LAMMPS fix nve)",
+        "contact_force_fraction": contact.CONTACT_FORCE_FRACTION,
         "deck": DECK.name,
         "deck_sha256": hashlib.sha256(DECK.read_bytes()).hexdigest(),
     }

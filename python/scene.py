@@ -50,7 +50,7 @@ class Scene:
     table_points: int = defaults.WALL_TABLE_POINTS
     gap_tolerance: float = defaults.GAP_TOLERANCE
     energy_drift_bound: float = defaults.ENERGY_DRIFT_BOUND
-    sample_every: int = 10
+    sample_every: int = 20
     max_steps: int = 20_000_000
 
     def __post_init__(self):
