@@ -1,15 +1,33 @@
-# What `snakemake -j2` rebuilds. Pick a profile with `--config profile=paper`.
-# Velocities in c, temperatures in T0 = m c^2 / k_B, radii in d0.
+# What `snakemake -j2` rebuilds. Pick a profile with `--config profile=paper`, send the
+# results elsewhere with `--config results=/some/folder`.
+# Units: velocities in c, temperatures in T0 = m c^2 / k_B, radii in d0 (model A).
+# Validated against schemas/config.schema.yaml before anything runs.
 profile: quick
+results: null          # null: the profile's own folder
 
 profiles:
-  quick:          # a couple of minutes on 2 cores: small disk, few velocities
+  quick:               # a few minutes on 2 cores: small disks, the paper's smaller mode set
     results: results/quick
-    model_a:
-      radius: 8
-      velocities: [0.003, 0.01, 0.03, 0.1, 0.2]
-  paper:          # the seed's settings
+    cor_vs_velocity:               # figure 1, T = 0
+      velocities: [0.005, 0.02, 0.1, 0.2]
+      model_a_radius: 6
+      model_b_modes: [437]
+    force_vs_compression:          # figure 2, model B, T = 0
+      velocities: [0.01, 0.001]
+      model_b_modes: 437
+    contact_time:                  # figure 3, model A, T = 0
+      radii: [5, 6, 8]
+      velocities: [0.01, 0.03, 0.1]
+
+  paper:               # the seed's settings
     results: results
-    model_a:
-      radius: 20
-      velocities: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.15, 0.2]
+    cor_vs_velocity:
+      velocities: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.25]
+      model_a_radius: 20
+      model_b_modes: [437, 1189]
+    force_vs_compression:
+      velocities: [0.01, 0.001]
+      model_b_modes: 1189
+    contact_time:
+      radii: [40, 60, 70, 80]
+      velocities: [0.005, 0.01, 0.03, 0.1, 0.2]

@@ -1,13 +1,9 @@
-"""Impact records -> one CSV table, a row per record.
-
-    python -m diskimpact.analysis.tables OUT.csv RECORD.json [RECORD.json ...]
-"""
+"""Impact records -> one CSV table, a row per record."""
 
 import csv
 from pathlib import Path
-import sys
 
-from diskimpact.record import load_record
+from .base import RecordAnalysis
 
 COLUMNS = ("model", "radius", "modes", "impact_velocity", "temperature", "seed", "dt", "cor",
            "contact_time", "contact_time_lattice", "max_compression", "max_force",
@@ -15,36 +11,46 @@ COLUMNS = ("model", "radius", "modes", "impact_velocity", "temperature", "seed",
 PARAM_COLUMNS = ("radius", "modes", "impact_velocity", "temperature", "seed", "dt")
 
 
-def record_row(record):
-    """One table row (a dict keyed by COLUMNS) from an ImpactRecord."""
-    row = {name: record.params.get(name) for name in PARAM_COLUMNS}
-    row.update({name: getattr(record, name) for name in COLUMNS if name not in PARAM_COLUMNS})
-    return row
+class RecordTable(RecordAnalysis):
+    """results["rows"]: one dict per record keyed by COLUMNS, sorted by model, T, v, seed."""
+
+    def _prepare(self):
+        self.results["rows"] = []
+
+    def _single_record(self, record, path):
+        row = {name: record.params.get(name) for name in PARAM_COLUMNS}
+        row.update({name: getattr(record, name) for name in COLUMNS if name not in PARAM_COLUMNS})
+        self.results["rows"].append(row)
+
+    def _conclude(self):
+        self.results["rows"].sort(key=lambda r: (r["model"], r["modes"] or 0, r["radius"] or 0,
+                                                 r["temperature"], r["impact_velocity"], r["seed"]))
 
 
-def records_table(paths):
-    """Rows for the records at `paths`, sorted by model, temperature, velocity, seed."""
-    rows = [record_row(load_record(path)) for path in paths]
-    return sorted(rows, key=lambda r: (r["model"], r["temperature"], r["impact_velocity"], r["seed"]))
-
-
-def write_table(path, rows):
+def write_csv(path, rows, columns=None):
+    """Write dict rows to `path` (parents created)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    columns = columns or (list(rows[0]) if rows else [])
     with path.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=COLUMNS)
+        writer = csv.DictWriter(handle, fieldnames=columns)
         writer.writeheader()
         writer.writerows(rows)
 
 
-def main(argv=None):
-    argv = sys.argv[1:] if argv is None else argv
-    if len(argv) < 2:
-        print("usage: python -m diskimpact.analysis.tables OUT.csv RECORD.json [...]", file=sys.stderr)
-        return 2
-    write_table(argv[0], records_table(argv[1:]))
-    return 0
+def read_csv(path):
+    """Rows of a CSV written by write_csv, numbers converted back (empty -> None)."""
+    with Path(path).open(newline="") as handle:
+        return [{key: _number(value) for key, value in row.items()} for row in csv.DictReader(handle)]
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+def _number(text):
+    if text == "":
+        return None
+    try:
+        return int(text)
+    except ValueError:
+        try:
+            return float(text)
+        except ValueError:
+            return text

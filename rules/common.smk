@@ -1,0 +1,48 @@
+# Profile resolution and the path of every record; no physics here.
+import sys
+
+if config["profile"] not in config["profiles"]:
+    raise ValueError(f"config: profile {config['profile']!r} is not one of {sorted(config['profiles'])}")
+PROFILE = config["profiles"][config["profile"]]
+OUT = config.get("results") or PROFILE["results"]
+
+# Every job calls the package through the Python that runs Snakemake, so nothing depends on PATH.
+PYTHON = sys.executable
+DISKIMPACT = f"{PYTHON} -m diskimpact.cli"
+ANALYSIS = f"{PYTHON} -m diskimpact.analysis"
+# One run per core: numerical libraries must not start threads of their own.
+shell.prefix("export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1; ")
+
+wildcard_constraints:
+    velocity=r"[0-9.e+-]+",
+    temperature=r"[0-9.e+-]+",
+    radius=r"\d+",
+    modes=r"\d+",
+    seed=r"\d+",
+
+
+def fmt(number):
+    """How a number appears in a path: 0.1 -> '0.1', 1e-05 -> '1e-05'."""
+    return f"{number:g}"
+
+
+def model_a_record(radius, velocity, temperature=0, seed=1):
+    return f"{OUT}/runs/A/R{radius}/T{fmt(temperature)}/v{fmt(velocity)}_s{seed}.json"
+
+
+def model_b_record(modes, velocity, temperature=0, seed=1):
+    return f"{OUT}/runs/B/N{modes}/T{fmt(temperature)}/v{fmt(velocity)}_s{seed}.json"
+
+
+COR = PROFILE["cor_vs_velocity"]
+FORCE = PROFILE["force_vs_compression"]
+CONTACT = PROFILE["contact_time"]
+
+COR_RECORDS = [model_a_record(COR["model_a_radius"], v) for v in COR["velocities"]] + [
+    model_b_record(n, v) for n in COR["model_b_modes"] for v in COR["velocities"]
+]
+FORCE_RECORDS = [model_b_record(FORCE["model_b_modes"], v) for v in FORCE["velocities"]]
+CONTACT_RECORDS = [model_a_record(r, v) for r in CONTACT["radii"] for v in CONTACT["velocities"]]
+
+FIGURE_NAMES = ["fig1_cor_vs_velocity", "fig2_force_vs_compression", "fig3_contact_time"]
+FIGURES = [f"{OUT}/figures/{name}.{ext}" for name in FIGURE_NAMES for ext in ("png", "pdf")]

@@ -1,0 +1,35 @@
+# One impact per job, one record per impact: -j2 keeps both cores busy, a cluster runs it unchanged.
+
+
+rule model_a_impact:
+    output:
+        record=f"{OUT}/runs/A/R{{radius}}/T{{temperature}}/v{{velocity}}_s{{seed}}.json",
+        series=f"{OUT}/runs/A/R{{radius}}/T{{temperature}}/v{{velocity}}_s{{seed}}.npz",
+        final=f"{OUT}/runs/A/R{{radius}}/T{{temperature}}/v{{velocity}}_s{{seed}}.final.data",
+    log:
+        f"{OUT}/runs/A/R{{radius}}/T{{temperature}}/v{{velocity}}_s{{seed}}.log",
+    benchmark:
+        f"{OUT}/benchmarks/A/R{{radius}}/T{{temperature}}/v{{velocity}}_s{{seed}}.tsv"
+    threads: 1
+    resources:
+        runtime=60,
+    shell:
+        "{DISKIMPACT} impact --model A --radius {wildcards.radius} --velocity {wildcards.velocity} "
+        "--temperature {wildcards.temperature} --seed {wildcards.seed} --out {output.record} > /dev/null"
+
+
+rule model_b_impact:
+    output:
+        record=f"{OUT}/runs/B/N{{modes}}/T{{temperature}}/v{{velocity}}_s{{seed}}.json",
+        series=f"{OUT}/runs/B/N{{modes}}/T{{temperature}}/v{{velocity}}_s{{seed}}.npz",
+    log:
+        f"{OUT}/logs/B/N{{modes}}/T{{temperature}}/v{{velocity}}_s{{seed}}.log",
+    benchmark:
+        f"{OUT}/benchmarks/B/N{{modes}}/T{{temperature}}/v{{velocity}}_s{{seed}}.tsv"
+    threads: 1
+    resources:
+        runtime=30,
+    shell:
+        "{DISKIMPACT} impact --model B --modes {wildcards.modes} --velocity {wildcards.velocity} "
+        "--temperature {wildcards.temperature} --seed {wildcards.seed} --out {output.record} "
+        "> /dev/null 2> {log}"

@@ -1,0 +1,70 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: diskimpact workflow configuration (config.yaml)
+type: object
+required: [profile, profiles]
+additionalProperties: false
+properties:
+  profile:
+    type: string
+    description: name of the profile under `profiles` to run
+  results:
+    type: [string, "null"]
+    description: output folder; null takes the profile's own
+  profiles:
+    type: object
+    minProperties: 1
+    additionalProperties:
+      $ref: "#/$defs/profile"
+
+$defs:
+  velocity:
+    type: number
+    exclusiveMinimum: 0
+    exclusiveMaximum: 1
+  velocities:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {$ref: "#/$defs/velocity"}
+  radius:
+    type: integer
+    minimum: 3
+  modes:
+    type: integer
+    enum: [437, 1189]
+  profile:
+    type: object
+    required: [results, cor_vs_velocity, force_vs_compression, contact_time]
+    additionalProperties: false
+    properties:
+      results: {type: string}
+      cor_vs_velocity:
+        type: object
+        required: [velocities, model_a_radius, model_b_modes]
+        additionalProperties: false
+        properties:
+          velocities: {$ref: "#/$defs/velocities"}
+          model_a_radius: {$ref: "#/$defs/radius"}
+          model_b_modes:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {$ref: "#/$defs/modes"}
+      force_vs_compression:
+        type: object
+        required: [velocities, model_b_modes]
+        additionalProperties: false
+        properties:
+          velocities: {$ref: "#/$defs/velocities"}
+          model_b_modes: {$ref: "#/$defs/modes"}
+      contact_time:
+        type: object
+        required: [radii, velocities]
+        additionalProperties: false
+        properties:
+          radii:
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {$ref: "#/$defs/radius"}
+          velocities: {$ref: "#/$defs/velocities"}
