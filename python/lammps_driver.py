@@ -18,7 +18,7 @@ import numpy as np
 from . import contact, units
 from .errors import ContactNotOverError, InstabilityError
 from .lammps_files import gap_for, write_disk_data, write_wall_table
-from .lattice import build_disk
+from .lattice import build_disk, plastic_measures
 from .record import ImpactRecord, git_commit, require_finite, software_versions
 
 DECK = Path(__file__).resolve().parents[1] / "lammps_inputs" / "impact_A.lmp"
@@ -100,6 +100,7 @@ def run_impact(scene, out_prefix=None, verbose=False):
         raise ContactNotOverError(
             f"model A, v = {scene.impact_velocity} c: contact not over after {scene.max_steps} steps")
     record = _build_record(scene, disk, result, series, wall_seconds, lammps_version)
+    record.extra = plastic_measures(disk, positions)
     if out_prefix is not None:
         record.outputs = _save_series(prefix, series, positions, disk, record)
     return record

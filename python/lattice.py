@@ -66,3 +66,56 @@ def spring_energy(positions, bonds, spring_constant=1.0, rest_length=1.0):
     """Total spring energy sum kappa/2 (|r_i - r_j| - d0)^2, in kappa d0^2."""
     stretch = np.linalg.norm(positions[bonds[:, 0]] - positions[bonds[:, 1]], axis=1) - rest_length
     return 0.5 * spring_constant * float(np.sum(stretch**2))
+
+
+def triangles(disk):
+    """Elementary triangles (T, 3) of the disk's network, each listed counter-clockwise.
+
+    Every three mutually bonded sites; a disk of V sites and E bonds has E - V + 1 of them.
+    """
+    neighbours = [set() for _ in range(disk.n_points)]
+    for a, b in disk.bonds.tolist():
+        neighbours[a].add(b)
+        neighbours[b].add(a)
+    found = sorted({tuple(sorted((a, b, c))) for a, b in disk.bonds.tolist()
+                    for c in neighbours[a] & neighbours[b]})
+    tris = np.asarray(found, dtype=np.int64).reshape(-1, 3)
+    clockwise = signed_areas(disk.positions, tris) < 0
+    tris[clockwise] = tris[clockwise][:, [0, 2, 1]]
+    return tris
+
+
+def signed_areas(positions, tris):
+    """Signed area of each triangle (positive when its corners run counter-clockwise)."""
+    a, b, c = (positions[tris[:, k]] for k in range(3))
+    ab, ac = b - a, c - a
+    return 0.5 * (ab[:, 0] * ac[:, 1] - ab[:, 1] * ac[:, 0])
+
+
+def rigid_residual(initial, final):
+    """RMS distance (d0) of `final` from `initial` after the best rigid motion (Kabsch, 2D)."""
+    p = initial - initial.mean(axis=0)
+    q = final - final.mean(axis=0)
+    u, _, vt = np.linalg.svd(q.T @ p)
+    d = np.sign(np.linalg.det(u @ vt))
+    rotation = u @ np.diag([1.0, d]) @ vt
+    return float(np.sqrt(np.mean(np.sum((q - p @ rotation.T) ** 2, axis=1))))
+
+
+def plastic_measures(disk, final_positions):
+    """How far the final network is from the undeformed disk.
+
+    inverted_triangles  elementary triangles whose orientation flipped: a mass point went
+                        through the opposite bond, a change the springs do not undo (the
+                        flipped triangle has the same spring energy)
+    max_bond_strain     largest |r - d0| / d0 over the bonds, at the end of the run
+    shape_residual      RMS distance from the initial disk after the best rigid motion, d0
+    """
+    tris = triangles(disk)
+    flipped = int(np.sum(signed_areas(final_positions, tris) <= 0))
+    lengths = np.linalg.norm(final_positions[disk.bonds[:, 0]] - final_positions[disk.bonds[:, 1]], axis=1)
+    return {
+        "inverted_triangles": flipped,
+        "max_bond_strain": float(np.max(np.abs(lengths - 1.0))),
+        "shape_residual": rigid_residual(disk.positions, final_positions),
+    }

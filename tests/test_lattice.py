@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from diskimpact.lattice import SITE_AREA, build_disk, spring_energy
+from diskimpact.lattice import (SITE_AREA, build_disk, plastic_measures, signed_areas, spring_energy,
+                                triangles)
 from diskimpact.units import LATTICE_POISSON, LATTICE_YOUNG
 
 PAPER_COUNTS = {20: 1459, 40: 5815, 60: 13057, 70: 17761, 80: 23233}
@@ -75,3 +76,28 @@ def test_network_is_isotropic_in_the_plane():
     along_x = _energy_density(np.diag([eps, 0.0]))
     rotated = _energy_density(eps * np.outer(direction, direction))
     assert rotated == pytest.approx(along_x, rel=1e-4)
+
+
+def test_triangles_tile_the_disk():
+    disk = build_disk(20)
+    tris = triangles(disk)
+    assert len(tris) == len(disk.bonds) - disk.n_points + 1  # Euler: V - E + F = 1
+    np.testing.assert_allclose(signed_areas(disk.positions, tris), math.sqrt(3) / 4)
+
+
+def test_undeformed_disk_has_no_plastic_measure():
+    disk = build_disk(10)
+    angle = 0.3
+    rotation = np.array([[math.cos(angle), -math.sin(angle)], [math.sin(angle), math.cos(angle)]])
+    moved = disk.positions @ rotation.T + np.array([2.0, 5.0])
+    measures = plastic_measures(disk, moved)
+    assert measures["inverted_triangles"] == 0
+    assert measures["max_bond_strain"] < 1e-12 and measures["shape_residual"] < 1e-12
+
+
+def test_a_point_pushed_through_its_neighbours_bond_inverts_triangles():
+    disk = build_disk(6)
+    moved = disk.positions.copy()
+    bottom = np.argmin(moved[:, 1] + 1e-3 * np.abs(moved[:, 0]))  # a rim site on the bottom facet
+    moved[bottom, 1] += 2 * math.sqrt(3) / 2  # mirrored through the row above it
+    assert plastic_measures(disk, moved)["inverted_triangles"] >= 1
