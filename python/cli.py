@@ -2,6 +2,8 @@
 
     diskimpact impact --model A --radius 20 --velocity 0.1 [--temperature T] [--seed S]
                       [--dt DT] [--out FILE]
+    diskimpact sweep --model A --velocity 0.1 --temperature 0.03 --seeds 1-10 \
+                     --out 'runs/v0.1_s{seed}.json'   # several samples in one process
     diskimpact prepare --radius 40 --dir DIR     # data file and wall table for the deck
 
 `impact` prints one JSON record and, with --out, writes it there with the time series
@@ -9,6 +11,7 @@ beside it. Bad input gets one message on stderr, exit status 2, and nothing writ
 """
 
 import argparse
+import json
 from pathlib import Path
 import sys
 
@@ -30,20 +33,17 @@ def build_parser():
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     impact = commands.add_parser("impact", help="run one impact and print its JSON record")
-    impact.add_argument("--model", required=True, help="A (LAMMPS lattice) or B (modal continuum)")
-    impact.add_argument("--velocity", type=float, required=True, help="impact velocity v/c (> 0)")
-    impact.add_argument("--radius", type=int, default=defaults.LATTICE_RADIUS,
-                        help="model A disk radius in d0 (default %(default)s: 1459 points)")
-    impact.add_argument("--modes", type=int, default=defaults.MODAL_MODES,
-                        help="model B mode count (437 or 1189; default %(default)s)")
-    impact.add_argument("--temperature", type=float, default=0.0, help="T/T0 (default 0)")
+    _add_scene_arguments(impact)
     impact.add_argument("--seed", type=int, default=1, help="seed of the internal motion (default 1)")
-    impact.add_argument("--dt", type=float, default=None,
-                        help="time step (default: the paper's, 1.6e-3 sqrt(m/kappa) for A, 5e-3 R/c for B)")
-    impact.add_argument("--wall-form", default="table", help="model A wall: table (default) or lepton")
     impact.add_argument("--out", type=Path, default=None,
                         help="write the record here (FILE.json); series and final state go beside it")
     impact.add_argument("--verbose", action="store_true", help="show the run's progress on stderr")
+
+    sweep = commands.add_parser("sweep", help="run several seeds of one scene in one process")
+    _add_scene_arguments(sweep)
+    sweep.add_argument("--seeds", type=_seed_list, required=True, help="e.g. 1-10 or 1,4,7")
+    sweep.add_argument("--out", required=True,
+                       help="record path with {seed} in it, e.g. runs/v0.1_s{seed}.json")
 
     prepare = commands.add_parser("prepare", help="write the model A data file and wall table for the deck")
     prepare.add_argument("--radius", type=int, default=defaults.LATTICE_RADIUS, help="disk radius in d0")
@@ -53,11 +53,44 @@ def build_parser():
     return parser
 
 
+def _add_scene_arguments(parser):
+    parser.add_argument("--model", required=True, help="A (LAMMPS lattice) or B (modal continuum)")
+    parser.add_argument("--velocity", type=float, required=True, help="impact velocity v/c (> 0)")
+    parser.add_argument("--radius", type=int, default=defaults.LATTICE_RADIUS,
+                        help="model A disk radius in d0 (default %(default)s: 1459 points)")
+    parser.add_argument("--modes", type=int, default=defaults.MODAL_MODES,
+                        help="model B mode count (437 or 1189; default %(default)s)")
+    parser.add_argument("--temperature", type=float, default=0.0, help="T/T0 (default 0)")
+    parser.add_argument("--dt", type=float, default=None,
+                        help="time step (default: the paper's, 1.6e-3 sqrt(m/kappa) for A, 5e-3 R/c for B)")
+    parser.add_argument("--wall-form", default="table", help="model A wall: table (default) or lepton")
+
+
+def _seed_list(text):
+    try:
+        seeds = []
+        for part in text.split(","):
+            first, _, last = part.partition("-")
+            seeds += range(int(first), int(last or first) + 1)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"seeds must look like 1-10 or 1,4,7, got {text!r}") from None
+    if not seeds or len(set(seeds)) != len(seeds):
+        raise argparse.ArgumentTypeError(f"seeds must be distinct and non-empty, got {text!r}")
+    return seeds
+
+
+def _scene(args, seed):
+    return Scene(model=args.model, impact_velocity=args.velocity, temperature=args.temperature,
+                 seed=seed, radius=args.radius, modes=args.modes, dt=args.dt, wall_form=args.wall_form)
+
+
 def main(argv=None):
     try:
         args = build_parser().parse_args(argv)
         if args.command == "impact":
             return _impact(args)
+        if args.command == "sweep":
+            return _sweep(args)
         return _prepare(args)
     except SceneError as error:
         print(f"diskimpact: error: {error}", file=sys.stderr)
@@ -68,9 +101,7 @@ def main(argv=None):
 
 
 def _impact(args):
-    scene = Scene(model=args.model, impact_velocity=args.velocity, temperature=args.temperature,
-                  seed=args.seed, radius=args.radius, modes=args.modes, dt=args.dt,
-                  wall_form=args.wall_form)
+    scene = _scene(args, args.seed)
     out = args.out
     if out is not None and out.is_dir():
         raise SceneError(f"--out must be a file path, {out} is a folder")
@@ -79,6 +110,20 @@ def _impact(args):
     if out is not None:
         record.write(out)
     print(record.to_json())
+    return 0
+
+
+def _sweep(args):
+    if "{seed}" not in args.out:
+        raise SceneError(f"--out must contain {{seed}}, got {args.out!r}")
+    scenes = [_scene(args, seed) for seed in args.seeds]  # all validated before any run
+    for number, scene in enumerate(scenes, 1):
+        out = Path(args.out.replace("{seed}", str(scene.seed)))
+        record = run_impact(scene, out.with_suffix(""))
+        record.write(out)
+        print(json.dumps({"seed": scene.seed, "cor": record.cor, "record": str(out)}))
+        print(f"[{number}/{len(scenes)}] seed {scene.seed}: COR {record.cor:.6f} "
+              f"({record.wall_seconds:.1f} s)", file=sys.stderr)
     return 0
 
 
