@@ -18,6 +18,14 @@ profiles:
     contact_time:                  # figure 3, model A, T = 0
       radii: [5, 6, 8]
       velocities: [0.01, 0.03, 0.1]
+    temperature_sweep:             # figures 4-6: samples differ only in their seed
+      model_a_radius: 8
+      model_b_modes: 437
+      temperatures: [0.02, 0.05]
+      velocities: [0.03, 0.06, 0.1, 0.15, 0.2]
+      low_velocities: [0.005]
+      samples: 3
+      deformed_example: {temperature: 0.05, velocity: 0.2, seed: 1}
 
   paper:               # the seed's settings
     results: results
@@ -31,3 +39,11 @@ profiles:
     contact_time:
       radii: [40, 60, 70, 80]
       velocities: [0.005, 0.01, 0.03, 0.1, 0.2]
+    temperature_sweep:
+      model_a_radius: 20
+      model_b_modes: 437
+      temperatures: [0.01, 0.02, 0.03, 0.04, 0.05]
+      velocities: [0.03, 0.045, 0.06, 0.075, 0.09, 0.105, 0.12, 0.14, 0.16, 0.18, 0.2, 0.225, 0.25, 0.3]
+      low_velocities: [0.002, 0.005, 0.01]
+      samples: 10
+      deformed_example: {temperature: 0.03, velocity: 0.22, seed: 1}   # the seed's figure 6(a)

@@ -7,6 +7,10 @@
     figure1 COR.csv OUT.png                 (and OUT.pdf)
     figure2 FORCE.csv OUT.png
     figure3 CONTACT.csv THEORY.csv OUT.png
+    critical SWEEP.csv OUT.csv OUT.json --high V... --low V...
+    figure4 SWEEP.csv CRITICAL.csv OUT.png
+    figure5 CRITICAL.csv CRITICAL.json OUT.png
+    figure6 RECORD.json OUT.png           (a model A record with its final data file)
 """
 
 import argparse
@@ -14,7 +18,7 @@ import json
 from pathlib import Path
 import sys
 
-from . import figures, series, summary, tables, theory
+from . import figures, series, summary, tables, temperature, theory
 from .fits import contact_time_fit
 
 
@@ -43,7 +47,7 @@ def _summary(args):
         "figure2": summary.force_summary(tables.read_csv(args.force)),
         "figure3": summary.contact_time_summary(tables.read_csv(args.contact)),
     }
-    Path(args.out).write_text(json.dumps(result, indent=2, default=str) + "\n")
+    Path(args.out).write_text(json.dumps(_finite_or_null(result), indent=2) + "\n")
 
 
 def _figure1(args):
@@ -58,6 +62,60 @@ def _figure3(args):
     rows = tables.read_csv(args.table)
     fit = contact_time_fit([r["impact_velocity"] for r in rows], [r["contact_time"] for r in rows])
     figures.figure_contact_time(rows, tables.read_csv(args.theory), fit, args.out)
+
+
+def _critical(args):
+    rows = tables.read_csv(args.sweep)
+    table, replicas = temperature.critical_table(rows, args.high)
+    tables.write_csv(args.out, table)
+    result = {
+        "definition": (f"smallest v where the sample-mean COR falls {temperature.critical.MARGIN} "
+                       "below the T = 0 curve, interpolated in ln v; 68 % bootstrap interval"),
+        "critical_velocity": table,
+        "linear_law_model_A": temperature.linear_law(table, replicas),
+        "exponent_model_A": temperature.exponent(rows, table),
+        "super_elastic": temperature.super_elastic_census(rows, args.low),
+        "tasaki_limit": temperature.TASAKI_LIMIT,
+        "temperature_effect_high_velocity": {
+            model: temperature.temperature_effect(rows, model) for model in ("A", "B")},
+        "plastic_fraction_model_A": temperature.plastic_onset(rows),
+    }
+    Path(args.summary).write_text(json.dumps(_finite_or_null(result), indent=2) + "\n")
+
+
+def _finite_or_null(value):
+    """JSON has no NaN: write null for a number that could not be determined."""
+    import math
+
+    if isinstance(value, dict):
+        return {str(k): _finite_or_null(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite_or_null(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def _figure4(args):
+    figures.figure_cor_vs_scaled_velocity(tables.read_csv(args.sweep), tables.read_csv(args.critical),
+                                          args.out)
+
+
+def _figure5(args):
+    fit = json.loads(Path(args.summary).read_text())["linear_law_model_A"]
+    figures.figure_critical_velocity(tables.read_csv(args.critical), fit, args.out)
+
+
+def _figure6(args):
+    from .configuration import inverted_corners, read_final_configuration
+
+    record, final, initial, bonds = read_final_configuration(args.record)
+    p = record.params
+    title = (f"model A, R = {p['radius']} d0, $v$ = {p['impact_velocity']:g} c, "
+             f"$T/T_0$ = {p['temperature']:g}, seed {p['seed']}: e = {record.cor:.3f}, "
+             f"{record.extra['inverted_triangles']} inverted triangles")
+    figures.figure_deformed_disk(final, initial, p["radius"], inverted_corners(initial, final, bonds),
+                                 title, args.out)
 
 
 def build_parser():
@@ -77,8 +135,18 @@ def build_parser():
     for name in ("--cor", "--contact", "--force"):
         p.add_argument(name, type=Path, required=True)
     p.set_defaults(func=_summary)
+    p = commands.add_parser("critical")
+    p.add_argument("sweep", type=Path)
+    p.add_argument("out", type=Path)
+    p.add_argument("summary", type=Path)
+    p.add_argument("--high", nargs="+", type=float, required=True, help="velocities for v_cr")
+    p.add_argument("--low", nargs="+", type=float, required=True, help="velocities for COR > 1")
+    p.set_defaults(func=_critical)
     for name, func, inputs in (("figure1", _figure1, ["table"]), ("figure2", _figure2, ["table"]),
-                               ("figure3", _figure3, ["table", "theory"])):
+                               ("figure3", _figure3, ["table", "theory"]),
+                               ("figure4", _figure4, ["sweep", "critical"]),
+                               ("figure5", _figure5, ["critical", "summary"]),
+                               ("figure6", _figure6, ["record"])):
         p = commands.add_parser(name)
         for item in inputs:
             p.add_argument(item, type=Path)

@@ -18,7 +18,11 @@ BOOTSTRAP_SEED = 20010107  # fixed, so the tables are reproducible
 
 
 def crossing_velocity(velocities, drops, margin=MARGIN):
-    """Smallest v where `drops` first reaches `margin`, interpolated in ln v; NaN if never."""
+    """Smallest v where `drops` first reaches `margin`, interpolated in ln v.
+
+    NaN if it never does, and NaN if it already does at the first velocity (the crossing is
+    then below the grid and cannot be located).
+    """
     v = np.asarray(velocities, dtype=float)
     d = np.asarray(drops, dtype=float)
     above = np.flatnonzero(d >= margin)
@@ -26,7 +30,7 @@ def crossing_velocity(velocities, drops, margin=MARGIN):
         return math.nan
     k = above[0]
     if k == 0:
-        return float(v[0])
+        return math.nan
     x0, x1 = math.log(v[k - 1]), math.log(v[k])
     return float(math.exp(x0 + (margin - d[k - 1]) * (x1 - x0) / (d[k] - d[k - 1])))
 

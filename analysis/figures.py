@@ -96,3 +96,91 @@ def figure_contact_time(rows, theory_rows, fit, png_path):
         ax.set_ylabel(r"contact time $\tau c/R$")
         ax.legend(fontsize=8)
         save(fig, png_path)
+
+
+def figure_cor_vs_scaled_velocity(rows, critical_rows, png_path):
+    """Figure 4: sample-mean COR against v/v_cr(T), log-log, one curve per T (model A), and
+    model B's COR against v for the same temperatures (it has no v_cr)."""
+    v_cr = {(r["model"], r["temperature"]): r["v_cr"] for r in critical_rows}
+    groups = defaultdict(lambda: defaultdict(list))
+    for row in rows:
+        groups[(row["model"], row["temperature"])][row["impact_velocity"]].append(row["cor"])
+    with plt.rc_context(STYLE):
+        fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(11, 4.2))
+        for (model, temperature), by_v in sorted(groups.items()):
+            v = np.array(sorted(by_v))
+            mean = np.array([np.mean(by_v[x]) for x in v])
+            error = np.array([np.std(by_v[x], ddof=1) / np.sqrt(len(by_v[x])) if len(by_v[x]) > 1 else 0
+                              for x in v])
+            label = f"$T/T_0$ = {temperature:g}"
+            if model == "A" and temperature > 0 and np.isfinite(v_cr.get((model, temperature), np.nan)):
+                ax_a.errorbar(v / v_cr[(model, temperature)], mean, yerr=error, marker="o", ms=3,
+                              capsize=2, lw=0.8, label=label)
+            elif model == "B":
+                ax_b.errorbar(v, mean, yerr=error, marker="o", ms=3, capsize=2, lw=0.8,
+                              label=label if temperature > 0 else "$T = 0$")
+        for ax, empty in ((ax_a, "no critical velocity inside the velocity grid"),
+                          (ax_b, "no model B samples")):
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_ylabel("coefficient of restitution $e$ (sample mean)")
+            if ax.has_data():
+                ax.legend(fontsize=8)
+            else:
+                ax.text(0.5, 0.5, empty, transform=ax.transAxes, ha="center", va="center")
+        ax_a.set_xlabel(r"$v / v_{cr}(T)$")
+        ax_a.set_title("model A: collapse on the critical velocity")
+        ax_b.set_xlabel("impact velocity $v/c$")
+        ax_b.set_title("model B (no critical velocity)")
+        save(fig, png_path)
+
+
+def figure_critical_velocity(critical_rows, fit, png_path):
+    """Figure 5: v_cr against T/T0 (model A) with the linear fit over its range."""
+    rows = sorted((r for r in critical_rows if r["model"] == "A" and np.isfinite(r["v_cr"])),
+                  key=lambda r: r["temperature"])
+    t = np.array([r["temperature"] for r in rows])
+    v = np.array([r["v_cr"] for r in rows])
+    low = np.array([r["low"] for r in rows])
+    high = np.array([r["high"] for r in rows])
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        ax.errorbar(t, v, yerr=[v - low, high - v], fmt="o", capsize=3, label="model A, bootstrap 68 %")
+        if fit:
+            grid = np.linspace(0, max(t) * 1.05, 50)
+            ax.plot(grid, fit["a"] * grid + fit["b"], "k--",
+                    label=(f"$v_{{cr}}/c$ = {fit['a']:.2f} $T/T_0$ + {fit['b']:.3f}\n"
+                           f"a in [{fit['a_95'][0]:.2f}, {fit['a_95'][1]:.2f}], "
+                           f"b in [{fit['b_95'][0]:.3f}, {fit['b_95'][1]:.3f}] (95 %)"))
+            ax.axvspan(*fit["fit_range"], color="0.9", zorder=0, label="fit range")
+        ax.set_xlabel("temperature $T/T_0$")
+        ax.set_ylabel(r"critical velocity $v_{cr}/c$")
+        ax.legend(fontsize=8)
+        save(fig, png_path)
+
+
+def figure_deformed_disk(final_positions, initial_positions, radius, inverted_points, title, png_path):
+    """Figure 6: the initial circle and the final mass points after a plastic impact.
+
+    The circle of radius R is drawn touching the wall y = 0 below the final centre of mass,
+    where the undeformed disk would sit; the final points are where the run ended.
+    """
+    centre = np.array([final_positions[:, 0].mean(), radius])
+    with plt.rc_context(STYLE | {"axes.grid": False}):
+        fig, ax = plt.subplots(figsize=(5.5, 5.8))
+        phi = np.linspace(0, 2 * np.pi, 400)
+        ax.plot(centre[0] + radius * np.cos(phi), centre[1] + radius * np.sin(phi), "k-", lw=1,
+                label="initial circle, touching the wall")
+        ax.axhline(0.0, color="0.3", lw=2, label="wall $y = 0$")
+        ax.plot(final_positions[:, 0], final_positions[:, 1], "+", ms=3, color="tab:blue",
+                label="mass points after the impact")
+        if len(inverted_points):
+            pts = final_positions[inverted_points]
+            ax.plot(pts[:, 0], pts[:, 1], "o", ms=3, mfc="none", color="tab:red",
+                    label="corners of inverted triangles")
+        ax.set_aspect("equal")
+        ax.set_xlabel("$x/d_0$")
+        ax.set_ylabel("$y/d_0$")
+        ax.set_title(title, fontsize=9)
+        ax.legend(fontsize=8, loc="upper right")
+        save(fig, png_path)

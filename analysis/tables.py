@@ -7,8 +7,10 @@ from .base import RecordAnalysis
 
 COLUMNS = ("model", "radius", "modes", "impact_velocity", "temperature", "seed", "dt", "cor",
            "contact_time", "contact_time_lattice", "max_compression", "max_force",
-           "energy_drift", "energy_drift_max", "steps", "wall_seconds")
+           "energy_drift", "energy_drift_max", "steps", "wall_seconds",
+           "inverted_triangles", "max_bond_strain", "shape_residual", "n_points")
 PARAM_COLUMNS = ("radius", "modes", "impact_velocity", "temperature", "seed", "dt")
+EXTRA_COLUMNS = ("inverted_triangles", "max_bond_strain", "shape_residual")
 
 
 class RecordTable(RecordAnalysis):
@@ -19,7 +21,9 @@ class RecordTable(RecordAnalysis):
 
     def _single_record(self, record, path):
         row = {name: record.params.get(name) for name in PARAM_COLUMNS}
-        row.update({name: getattr(record, name) for name in COLUMNS if name not in PARAM_COLUMNS})
+        row.update({name: record.extra.get(name) for name in EXTRA_COLUMNS})
+        row["n_points"] = record.params.get("n_points")
+        row.update({name: getattr(record, name) for name in COLUMNS if name not in row})
         self.results["rows"].append(row)
 
     def _conclude(self):

@@ -69,18 +69,23 @@ def spring_energy(positions, bonds, spring_constant=1.0, rest_length=1.0):
 
 
 def triangles(disk):
-    """Elementary triangles (T, 3) of the disk's network, each listed counter-clockwise.
+    """Elementary triangles (T, 3) of the disk's network, each listed counter-clockwise."""
+    return triangles_from_bonds(disk.bonds, disk.positions)
 
-    Every three mutually bonded sites; a disk of V sites and E bonds has E - V + 1 of them.
+
+def triangles_from_bonds(bonds, positions):
+    """Every three mutually bonded points (T, 3), ordered counter-clockwise at `positions`.
+
+    A simply connected network of V points and E bonds has E - V + 1 of them.
     """
-    neighbours = [set() for _ in range(disk.n_points)]
-    for a, b in disk.bonds.tolist():
+    neighbours = [set() for _ in range(len(positions))]
+    for a, b in np.asarray(bonds).tolist():
         neighbours[a].add(b)
         neighbours[b].add(a)
-    found = sorted({tuple(sorted((a, b, c))) for a, b in disk.bonds.tolist()
+    found = sorted({tuple(sorted((a, b, c))) for a, b in np.asarray(bonds).tolist()
                     for c in neighbours[a] & neighbours[b]})
     tris = np.asarray(found, dtype=np.int64).reshape(-1, 3)
-    clockwise = signed_areas(disk.positions, tris) < 0
+    clockwise = signed_areas(positions, tris) < 0
     tris[clockwise] = tris[clockwise][:, [0, 2, 1]]
     return tris
 

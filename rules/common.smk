@@ -46,3 +46,31 @@ CONTACT_RECORDS = [model_a_record(r, v) for r in CONTACT["radii"] for v in CONTA
 
 FIGURE_NAMES = ["fig1_cor_vs_velocity", "fig2_force_vs_compression", "fig3_contact_time"]
 FIGURES = [f"{OUT}/figures/{name}.{ext}" for name in FIGURE_NAMES for ext in ("png", "pdf")]
+
+# Finite temperature (figures 4-6): sample s of (T, v) is seed s; a job runs all samples of one (T, v).
+SWEEP = PROFILE["temperature_sweep"]
+SEEDS = list(range(1, SWEEP["samples"] + 1))
+SWEEP_VELOCITIES = sorted(set(SWEEP["velocities"]) | set(SWEEP["low_velocities"]))
+
+
+def sweep_records(model, size, temperature, velocity):
+    folder = f"{OUT}/runs/{model}_sweep/{'R' if model == 'A' else 'N'}{size}/T{fmt(temperature)}/v{fmt(velocity)}"
+    return [f"{folder}/s{seed}.json" for seed in SEEDS]
+
+
+SWEEP_RECORDS = [
+    path
+    for model, size in (("A", SWEEP["model_a_radius"]), ("B", SWEEP["model_b_modes"]))
+    for t in SWEEP["temperatures"]
+    for v in SWEEP_VELOCITIES
+    for path in sweep_records(model, size, t, v)
+]
+SWEEP_REFERENCE = [model_a_record(SWEEP["model_a_radius"], v) for v in SWEEP_VELOCITIES] + [
+    model_b_record(SWEEP["model_b_modes"], v) for v in SWEEP_VELOCITIES
+]
+EXAMPLE = SWEEP["deformed_example"]
+DEFORMED_EXAMPLE = model_a_record(SWEEP["model_a_radius"], EXAMPLE["velocity"],
+                                  EXAMPLE["temperature"], EXAMPLE["seed"])
+
+FIGURE_NAMES += ["fig4_cor_vs_scaled_velocity", "fig5_critical_velocity", "fig6_deformed_disk"]
+FIGURES = [f"{OUT}/figures/{name}.{ext}" for name in FIGURE_NAMES for ext in ("png", "pdf")]

@@ -30,3 +30,35 @@ rule figure_contact_time:
         pdf=f"{OUT}/figures/fig3_contact_time.pdf",
     shell:
         "{ANALYSIS} figure3 {input.table} {input.theory} {output.png}"
+
+
+rule figure_cor_vs_scaled_velocity:
+    input:
+        sweep=rules.sweep_table.output,
+        critical=rules.critical_velocity.output.table,
+    output:
+        png=report(f"{OUT}/figures/fig4_cor_vs_scaled_velocity.png", caption="../report/fig4.rst", category="Figures"),
+        pdf=f"{OUT}/figures/fig4_cor_vs_scaled_velocity.pdf",
+    shell:
+        "{ANALYSIS} figure4 {input.sweep} {input.critical} {output.png}"
+
+
+rule figure_critical_velocity:
+    input:
+        critical=rules.critical_velocity.output.table,
+        summary=rules.critical_velocity.output.summary,
+    output:
+        png=report(f"{OUT}/figures/fig5_critical_velocity.png", caption="../report/fig5.rst", category="Figures"),
+        pdf=f"{OUT}/figures/fig5_critical_velocity.pdf",
+    shell:
+        "{ANALYSIS} figure5 {input.critical} {input.summary} {output.png}"
+
+
+rule figure_deformed_disk:
+    input:
+        record=DEFORMED_EXAMPLE,
+    output:
+        png=report(f"{OUT}/figures/fig6_deformed_disk.png", caption="../report/fig6.rst", category="Figures"),
+        pdf=f"{OUT}/figures/fig6_deformed_disk.pdf",
+    shell:
+        "{ANALYSIS} figure6 {input.record} {output.png}"

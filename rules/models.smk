@@ -33,3 +33,41 @@ rule model_b_impact:
         "{DISKIMPACT} impact --model B --modes {wildcards.modes} --velocity {wildcards.velocity} "
         "--temperature {wildcards.temperature} --seed {wildcards.seed} --out {output.record} "
         "> /dev/null 2> {log}"
+
+
+rule model_a_samples:
+    output:
+        [f"{OUT}/runs/A_sweep/R{{radius}}/T{{temperature}}/v{{velocity}}/s{seed}.json" for seed in SEEDS],
+    log:
+        f"{OUT}/logs/A_sweep/R{{radius}}/T{{temperature}}/v{{velocity}}.log",
+    benchmark:
+        f"{OUT}/benchmarks/A_sweep/R{{radius}}/T{{temperature}}/v{{velocity}}.tsv"
+    params:
+        pattern=lambda wc: f"{OUT}/runs/A_sweep/R{wc.radius}/T{wc.temperature}/v{wc.velocity}/s{{seed}}.json",
+        seeds=f"1-{len(SEEDS)}",
+    threads: 1
+    resources:
+        runtime=120,
+    shell:
+        "{DISKIMPACT} sweep --model A --radius {wildcards.radius} --velocity {wildcards.velocity} "
+        "--temperature {wildcards.temperature} --seeds {params.seeds} --out '{params.pattern}' "
+        "> /dev/null 2> {log}"
+
+
+rule model_b_samples:
+    output:
+        [f"{OUT}/runs/B_sweep/N{{modes}}/T{{temperature}}/v{{velocity}}/s{seed}.json" for seed in SEEDS],
+    log:
+        f"{OUT}/logs/B_sweep/N{{modes}}/T{{temperature}}/v{{velocity}}.log",
+    benchmark:
+        f"{OUT}/benchmarks/B_sweep/N{{modes}}/T{{temperature}}/v{{velocity}}.tsv"
+    params:
+        pattern=lambda wc: f"{OUT}/runs/B_sweep/N{wc.modes}/T{wc.temperature}/v{wc.velocity}/s{{seed}}.json",
+        seeds=f"1-{len(SEEDS)}",
+    threads: 1
+    resources:
+        runtime=60,
+    shell:
+        "{DISKIMPACT} sweep --model B --modes {wildcards.modes} --velocity {wildcards.velocity} "
+        "--temperature {wildcards.temperature} --seeds {params.seeds} --out '{params.pattern}' "
+        "> /dev/null 2> {log}"

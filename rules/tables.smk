@@ -46,3 +46,26 @@ rule summary:
         f"{OUT}/tables/summary.json",
     shell:
         "{ANALYSIS} summary {output} --cor {input.cor} --contact {input.contact} --force {input.force}"
+
+
+rule sweep_table:
+    input:
+        SWEEP_RECORDS + SWEEP_REFERENCE,
+    output:
+        f"{OUT}/tables/temperature_sweep.csv",
+    shell:
+        "{ANALYSIS} table {output} {input}"
+
+
+rule critical_velocity:
+    input:
+        rules.sweep_table.output,
+    output:
+        table=f"{OUT}/tables/critical_velocity.csv",
+        summary=f"{OUT}/tables/critical_velocity.json",
+    params:
+        high=SWEEP["velocities"],
+        low=SWEEP["low_velocities"],
+    shell:
+        "{ANALYSIS} critical {input} {output.table} {output.summary} "
+        "--high {params.high} --low {params.low}"

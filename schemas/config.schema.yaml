@@ -34,7 +34,7 @@ $defs:
     enum: [437, 1189]
   profile:
     type: object
-    required: [results, cor_vs_velocity, force_vs_compression, contact_time]
+    required: [results, cor_vs_velocity, force_vs_compression, contact_time, temperature_sweep]
     additionalProperties: false
     properties:
       results: {type: string}
@@ -68,3 +68,27 @@ $defs:
             uniqueItems: true
             items: {$ref: "#/$defs/radius"}
           velocities: {$ref: "#/$defs/velocities"}
+      temperature_sweep:
+        type: object
+        required: [model_a_radius, model_b_modes, temperatures, velocities, low_velocities,
+                   samples, deformed_example]
+        additionalProperties: false
+        properties:
+          model_a_radius: {$ref: "#/$defs/radius"}
+          model_b_modes: {$ref: "#/$defs/modes"}
+          temperatures:
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
+          velocities: {$ref: "#/$defs/velocities"}
+          low_velocities: {$ref: "#/$defs/velocities"}
+          samples: {type: integer, minimum: 2}
+          deformed_example:
+            type: object
+            required: [temperature, velocity, seed]
+            additionalProperties: false
+            properties:
+              temperature: {type: number, minimum: 0}
+              velocity: {$ref: "#/$defs/velocity"}
+              seed: {type: integer, minimum: 1}
