@@ -54,3 +54,26 @@ def test_prepare_writes_files_the_deck_reads(tmp_path, capsys):
     assert main(["prepare", "--radius", "7", "--dir", str(tmp_path)]) == 0
     assert (tmp_path / "disk_R7.data").exists() and (tmp_path / "wall.table").exists()
     assert "lmp -in lammps_inputs/impact_A.lmp" in capsys.readouterr().out
+
+
+def test_sweep_writes_one_record_per_seed(tmp_path, capsys):
+    pattern = str(tmp_path / "v0.1_s{seed}.json")
+    assert main(["sweep", "--model", "A", "--radius", "4", "--velocity", "0.1", "--temperature", "0.01",
+                 "--seeds", "1-3", "--out", pattern]) == 0
+    lines = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    assert [line["seed"] for line in lines] == [1, 2, 3]
+    records = [json.loads((tmp_path / f"v0.1_s{seed}.json").read_text()) for seed in (1, 2, 3)]
+    assert [r["params"]["seed"] for r in records] == [1, 2, 3]
+    assert len({r["cor"] for r in records}) == 3
+
+
+@pytest.mark.parametrize("args", [["--seeds", "1-3", "--out", "x.json"],
+                                  ["--seeds", "x", "--out", "x{seed}.json"],
+                                  ["--seeds", "1,1", "--out", "x{seed}.json"],
+                                  ["--seeds", "1-2", "--out", "x{seed}.json", "--temperature", "-1"]],
+                         ids=["no seed in pattern", "bad seeds", "repeated seed", "bad temperature"])
+def test_bad_sweep_input_exits_2_and_writes_nothing(args, tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert main(["sweep", "--model", "A", "--velocity", "0.1", *args]) == 2
+    assert capsys.readouterr().err.startswith("diskimpact: error:")
+    assert list(tmp_path.iterdir()) == []

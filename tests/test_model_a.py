@@ -118,3 +118,13 @@ def test_outputs_written_beside_the_record(small_scene, tmp_path):
     assert series["time"].shape == series["force"].shape == series["compression"].shape
     assert series["compression"].max() == pytest.approx(record.max_compression)
     assert (tmp_path / record.outputs["final_data"]).exists()
+
+
+def test_hot_fast_impact_deforms_plastically_and_cold_slow_one_does_not(small_scene):
+    hot_fast = run_impact(small_scene(radius=8, impact_velocity=0.3, temperature=0.05, seed=1))
+    cold_slow = run_impact(small_scene(radius=8, impact_velocity=0.01))
+    assert hot_fast.extra["inverted_triangles"] > 0
+    assert hot_fast.extra["shape_residual"] > 0.5
+    assert cold_slow.extra["inverted_triangles"] == 0
+    assert cold_slow.extra["shape_residual"] < 0.05
+    assert hot_fast.cor < cold_slow.cor
