@@ -1,0 +1,132 @@
+"""Model B impacts end to end: the record, the series, Hertz at low v, finite temperature."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import diskimpact.modal as modal
+from diskimpact.modal import hamiltonian, modes, rim, thermal
+from diskimpact.record import REQUIRED_KEYS, load_record
+from diskimpact.scene import Scene, SceneError
+
+SIGMA = 1.0 / 3.0
+
+
+@pytest.fixture(scope="module")
+def impact_437(tmp_path_factory):
+    prefix = tmp_path_factory.mktemp("modal") / "impact"
+    record = modal.run_impact(Scene(model="B", impact_velocity=0.01, modes=437), out_prefix=prefix)
+    return record, prefix
+
+
+def test_record_has_shared_schema(impact_437, tmp_path):
+    record, _ = impact_437
+    data = json.loads(record.to_json())
+    assert all(key in data for key in REQUIRED_KEYS)
+    assert record.model == "B" and record.contact_time_lattice is None
+    assert record.params["mode_count"] == 424 and record.params["n_max"] == 30
+    assert record.params["gap"] > 0 and record.params["quadrature_points"] > 10
+    assert 0.9 < record.cor < 1.0
+    assert record.contact_time > 0 and record.max_force > 0 and record.steps > 0
+    record.write(tmp_path / "r.json")
+    assert load_record(tmp_path / "r.json").cor == record.cor
+
+
+def test_series_file_written_with_units(impact_437):
+    record, prefix = impact_437
+    assert record.outputs == {"series": prefix.name + ".npz"}
+    with np.load(prefix.with_name(prefix.name + ".npz")) as series:
+        for name in ("time", "compression", "force", "energy", "velocity", "indentation", "rim_gap"):
+            assert series[name].shape == series["time"].shape
+        assert series["velocity"][0] == pytest.approx(-1.0)
+        assert series["velocity"][-1] == pytest.approx(record.cor)
+        assert np.max(series["force"]) <= record.max_force
+        # h = R - y0 = indentation - rim height at the contact point
+        np.testing.assert_allclose(series["compression"], series["indentation"] - series["rim_gap"],
+                                   atol=2e-3)
+
+
+def test_start_gap_makes_wall_energy_negligible():
+    scene = Scene(model="B", impact_velocity=0.05, modes=40)
+    record = modal.run_impact(scene)
+    table = modes.select_modes(40, SIGMA)
+    system = hamiltonian.build_system(table, scene.wall_decay, scene.wall_strength,
+                                      record.params["window_half_width"])
+    start = hamiltonian.wall_energy(record.params["start_height"], np.zeros(40), system)
+    kinetic = 0.5 * system.mass * scene.impact_velocity**2
+    assert start / kinetic == pytest.approx(scene.gap_tolerance, rel=1e-9)
+
+
+def test_cor_below_one_and_falls_with_velocity():
+    cors = [modal.run_impact(Scene(model="B", impact_velocity=v, modes=60)).cor for v in (0.01, 0.1, 0.2)]
+    assert 1.0 > cors[0] > cors[1] > cors[2] > 0.8
+
+
+def _peak_ratio(velocity, wall_decay=None, modes_=437):
+    """Indentation -u_r(R, 0) at the peak force over the seed's Hertz compression at that force."""
+    import tempfile
+    from pathlib import Path
+
+    with tempfile.TemporaryDirectory() as scratch:
+        prefix = Path(scratch) / "s"
+        modal.run_impact(Scene(model="B", impact_velocity=velocity, modes=modes_, wall_decay=wall_decay),
+                         out_prefix=prefix)
+        with np.load(prefix.with_name("s.npz")) as series:
+            force, indentation = series["force"], series["indentation"]
+    peak = int(np.argmax(force))
+    f = force[peak]
+    seed_h = f / math.pi * (math.log(4 * math.pi / (f * (1 - SIGMA**2))) - 1)
+    assert rim.hertz_force(seed_h, SIGMA) == pytest.approx(f, rel=1e-10)
+    return indentation[peak] / seed_h
+
+
+def test_indentation_near_seed_hertz_law_at_peak():
+    """v = 0.01 c, 437 modes: -u_r(R,0) is 0.82 of the seed's Hertz h at the peak force.
+
+    The seed's law lacks a factor 1 - sigma^2 = 8/9 against Johnson's cylinder result
+    (h = F (1 - sigma^2) / (pi Y) (ln(...) - 1)); with it the ratio is 0.93. Tolerances: 25 %
+    against the seed's form, 10 % against the corrected one.
+    """
+    ratio = _peak_ratio(0.01)
+    assert abs(ratio - 1) < 0.25
+    assert abs(ratio / (1 - SIGMA**2) - 1) < 0.10
+
+
+def test_stiffer_wall_moves_indentation_toward_hertz():
+    """At v = 0.003 c the a = 500/R wall is as soft as the disk and spreads the load; a = 2000/R less."""
+    soft, stiff = _peak_ratio(0.003), _peak_ratio(0.003, wall_decay=2000.0)
+    assert stiff > soft + 0.05
+    assert abs(stiff / (1 - SIGMA**2) - 1) < 0.10
+
+
+def test_thermal_modes_have_equipartition_energy():
+    table = modes.select_modes(60, SIGMA)
+    system = hamiltonian.build_system(table, 500.0, 250.0, 0.5)
+    q, p = thermal.thermal_modes(0.03, system, seed=7)
+    energy = thermal.thermal_energy(0.03, system.mass)
+    assert energy == pytest.approx(0.03 * math.pi / thermal.MODEL_A_POINTS)
+    np.testing.assert_allclose(hamiltonian.mode_energies(q, p, system), energy, rtol=1e-12)
+    q2, _ = thermal.thermal_modes(0.03, system, seed=8)
+    assert not np.allclose(q, q2)
+    assert np.all(thermal.thermal_modes(0.0, system, seed=7)[0] == 0)
+
+
+def test_same_seed_same_result_at_finite_temperature():
+    scene = Scene(model="B", impact_velocity=0.05, modes=60, temperature=0.02, seed=11)
+    first, again = modal.run_impact(scene), modal.run_impact(scene)
+    other = modal.run_impact(scene.with_(seed=12))
+    assert first.cor == again.cor and first.steps == again.steps
+    assert other.cor != first.cor
+    assert first.params["thermal_energy_per_mode"] == pytest.approx(0.02 * math.pi / 1459)
+
+
+def test_model_a_scene_rejected():
+    with pytest.raises(SceneError, match="model B"):
+        modal.run_impact(Scene(model="A", impact_velocity=0.1))
+
+
+def test_unsupported_mode_count_rejected_by_run():
+    with pytest.raises(SceneError, match="not supported"):
+        modal.run_impact(Scene(model="B", impact_velocity=0.1, modes=10**6))

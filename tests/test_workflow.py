@@ -1,0 +1,102 @@
+"""The Snakemake workflow: the DAG is clean, the quick profile runs end to end, reruns are minimal."""
+
+import csv
+from pathlib import Path
+import re
+import shutil
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"),
+             "--directory", str(ROOT)]
+
+
+def snakemake(*args, check=True):
+    result = subprocess.run([*SNAKEMAKE, *args], capture_output=True, text=True, cwd=ROOT)
+    if check and result.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed:\n{result.stdout}\n{result.stderr}")
+    return result
+
+
+def job_counts(dry_run_output):
+    """{rule: count} from the 'Job stats' table of a dry run."""
+    table = dry_run_output.split("Job stats:")[-1]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)
+            if m.group(1) != "total"}
+
+
+@pytest.mark.parametrize("profile", ["quick", "paper"])
+def test_dry_run_is_clean(profile, tmp_path):
+    result = snakemake("-n", "--config", f"profile={profile}", f"results={tmp_path}")
+    counts = job_counts(result.stdout)
+    assert counts["model_a_impact"] > 0 and counts["model_b_impact"] > 0
+    assert "figure_cor_vs_velocity" in counts
+
+
+def test_config_schema_rejects_bad_values(tmp_path):
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    config["profiles"]["quick"]["cor_vs_velocity"]["velocities"] = [-0.1]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(config))
+    result = snakemake("-n", "--configfile", str(bad), check=False)
+    assert result.returncode != 0
+    assert "velocities" in (result.stdout + result.stderr)
+
+
+@pytest.fixture(scope="module")
+def quick_results(tmp_path_factory):
+    out = tmp_path_factory.mktemp("quick")
+    snakemake("-j2", "--config", "profile=quick", f"results={out}")
+    return out
+
+
+def read_rows(path):
+    with path.open() as handle:
+        return list(csv.DictReader(handle))
+
+
+def test_quick_profile_builds_every_figure(quick_results):
+    for name in ("fig1_cor_vs_velocity", "fig2_force_vs_compression", "fig3_contact_time"):
+        for ext in ("png", "pdf"):
+            assert (quick_results / "figures" / f"{name}.{ext}").stat().st_size > 1000
+
+
+def test_quick_cor_table_is_physical(quick_results):
+    rows = read_rows(quick_results / "tables" / "cor_T0.csv")
+    assert {row["model"] for row in rows} == {"A", "B"}
+    assert all(0 < float(row["cor"]) <= 1 for row in rows)
+    assert all(abs(float(row["energy_drift"])) < 1e-5 for row in rows)
+
+
+def test_quick_contact_times_grow_with_radius(quick_results):
+    rows = read_rows(quick_results / "tables" / "contact_time.csv")
+    by_velocity = {}
+    for row in rows:
+        by_velocity.setdefault(row["impact_velocity"], []).append(
+            (int(row["radius"]), float(row["contact_time_lattice"])))
+    for pairs in by_velocity.values():
+        times = [tau for _, tau in sorted(pairs)]
+        assert times == sorted(times), pairs
+
+
+def test_changing_one_velocity_reruns_only_its_jobs(quick_results, tmp_path):
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    quick = config["profiles"]["quick"]
+    quick["cor_vs_velocity"]["velocities"][0] = 0.0123
+    changed = tmp_path / "changed.yaml"
+    changed.write_text(yaml.safe_dump(config))
+    result = snakemake("-n", "--configfile", str(changed), "--config", f"results={quick_results}")
+    counts = job_counts(result.stdout)
+    assert counts["model_a_impact"] == 1
+    assert counts["model_b_impact"] == len(quick["cor_vs_velocity"]["model_b_modes"])
+    for untouched in ("contact_time_table", "force_series_table", "figure_force_vs_compression"):
+        assert untouched not in counts
+
+
+def test_up_to_date_results_rerun_nothing(quick_results):
+    result = snakemake("-n", "--config", "profile=quick", f"results={quick_results}")
+    assert "Nothing to be done" in result.stdout + result.stderr
