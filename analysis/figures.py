@@ -58,7 +58,7 @@ def figure_force_vs_compression(rows, png_path):
         fig, axes = plt.subplots(1, len(keys), figsize=(5 * len(keys), 4), squeeze=False)
         for ax, (modes, velocity) in zip(axes[0], keys):
             run = runs[(modes, velocity)]
-            h = np.array([r["compression"] for r in run])
+            h = np.array([r["indentation"] for r in run])
             first = run[0]
             ax.plot(h, [r["force"] for r in run], lw=0.8, label=f"model B, {modes} modes")
             grid = np.linspace(max(h.min(), 0.0), h.max(), 201)[1:]
@@ -66,7 +66,9 @@ def figure_force_vs_compression(rows, png_path):
             qs = theory.quasistatic_impact(velocity, first["quasistatic_damping"])
             ax.plot(qs.compression, qs.force, "k--", lw=1,
                     label=f"quasi-static, $A c/R$ = {qs.damping:.3g}")
-            ax.set_xlabel("compression $h/R$")
+            ax.set_xlim(min(0.0, h.min()), 1.15 * h.max())
+            ax.set_ylim(0.0, 1.15 * max(r["force"] for r in run))
+            ax.set_xlabel("elastic compression $-u_r(R, 0)/R$")
             ax.set_ylabel("wall force $F/(YR)$")
             ax.set_title(f"$v = {velocity:g}\\,c$, $e = {first['cor']:.4f}$")
             ax.legend(fontsize=8)

@@ -5,8 +5,8 @@ import numpy as np
 from . import theory
 from .base import RecordAnalysis
 
-COLUMNS = ("model", "modes", "radius", "impact_velocity", "cor", "time", "compression", "force",
-           "hertz_force", "quasistatic_force", "quasistatic_damping")
+COLUMNS = ("model", "modes", "radius", "impact_velocity", "cor", "time", "compression", "indentation",
+           "force", "hertz_force", "quasistatic_force", "quasistatic_damping")
 
 
 def series_path(record_path, record):
@@ -15,9 +15,15 @@ def series_path(record_path, record):
 
 
 class ForceCompression(RecordAnalysis):
-    """results["rows"]: the sampled (h/R, F/(YR)) during contact of every record, with the
-    2D Hertz force at the same h and the quasi-static force whose damping A reproduces the
-    record's COR (A = 0 when the COR is 1 within 1e-9).
+    """results["rows"]: the sampled compression and force F/(YR) during contact of every
+    record, with the 2D Hertz force at the same compression and the quasi-static force whose
+    damping A reproduces the record's COR (A = 0 when the COR is 1 within 1e-9).
+
+    Two compressions: h = R - y0 (the seed's definition) and the indentation -u_r(R, 0), the
+    disk's own compression at the contact point. They differ by the height at which the
+    loaded rim floats on the soft exponential wall (about 0.03 R for model B at a R = 500), and
+    are equal for a rigid wall, the case the Hertz law describes; so the theory curves are
+    evaluated at the indentation where a record has one.
     """
 
     def _prepare(self):
@@ -26,17 +32,20 @@ class ForceCompression(RecordAnalysis):
     def _single_record(self, record, path):
         series = np.load(series_path(path, record))
         time, compression, force = series["time"], series["compression"], series["force"]
+        indentation = series["indentation"] if "indentation" in series else compression
         touching = force >= 1e-3 * force.max()
         time, compression, force = time[touching], compression[touching], force[touching]
+        indentation = indentation[touching]
         velocity = record.params["impact_velocity"]
         damping = theory.damping_for_cor(velocity, record.cor) if record.cor < 1 - 1e-9 else 0.0
         quasistatic = theory.quasistatic_impact(velocity, damping)
-        hertz = np.where(compression > 0, theory.hertz_force(np.clip(compression, 0, 0.6)), 0.0)
+        hertz = np.where(indentation > 0, theory.hertz_force(np.clip(indentation, 0, 0.6)), 0.0)
         qs_force = np.interp(time - time[0], quasistatic.time, quasistatic.force, right=0.0)
         for k in range(len(time)):
             self.results["rows"].append({
                 "model": record.model, "modes": record.params.get("modes"),
                 "radius": record.params.get("radius"), "impact_velocity": velocity, "cor": record.cor,
-                "time": time[k], "compression": compression[k], "force": force[k],
+                "time": time[k], "compression": compression[k], "indentation": indentation[k],
+                "force": force[k],
                 "hertz_force": hertz[k], "quasistatic_force": qs_force[k], "quasistatic_damping": damping,
             })

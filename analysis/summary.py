@@ -54,17 +54,18 @@ def contact_time_summary(rows):
 
 
 def force_summary(rows):
-    """At the turning point (largest h) of each run: simulated, Hertz and quasi-static force."""
+    """At the turning point (largest indentation) of each run: simulated and Hertz force."""
     runs = defaultdict(list)
     for row in rows:
         runs[(row["modes"], row["impact_velocity"])].append(row)
     summary = {}
     for (modes, velocity), run in sorted(runs.items()):
-        turn = max(run, key=lambda r: r["compression"])
+        turn = max(run, key=lambda r: r["indentation"])
         summary[f"B {modes} v={velocity:g}"] = {
             "cor": turn["cor"],
             "quasistatic_damping": turn["quasistatic_damping"],
-            "max_compression": turn["compression"],
+            "max_indentation": turn["indentation"],
+            "compression_R_minus_y0_there": turn["compression"],
             "force_at_max_compression": turn["force"],
             "hertz_force_at_max_compression": turn["hertz_force"],
             "force_over_hertz_at_max_compression": turn["force"] / turn["hertz_force"]

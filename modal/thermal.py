@@ -12,7 +12,9 @@ The random numbers come from numpy.random.default_rng(seed).
 
 import numpy as np
 
-MODEL_A_POINTS = 1459  # mass points of the R = 20 d0 lattice disk (diskimpact.lattice)
+from .. import defaults
+
+MODEL_A_POINTS = defaults.MODAL_TEMPERATURE_POINTS  # the R = 20 d0 lattice disk
 
 
 def thermal_energy(temperature, disk_mass, points=MODEL_A_POINTS):

@@ -59,7 +59,8 @@ def _add_scene_arguments(parser):
     parser.add_argument("--radius", type=int, default=defaults.LATTICE_RADIUS,
                         help="model A disk radius in d0 (default %(default)s: 1459 points)")
     parser.add_argument("--modes", type=int, default=defaults.MODAL_MODES,
-                        help="model B mode count (437 or 1189; default %(default)s)")
+                        help="model B: 437 or 1189 pick the paper's truncations (n, kR <= 30 or 50); "
+                             "another N takes the N lowest modes (default %(default)s)")
     parser.add_argument("--temperature", type=float, default=0.0, help="T/T0 (default 0)")
     parser.add_argument("--dt", type=float, default=None,
                         help="time step (default: the paper's, 1.6e-3 sqrt(m/kappa) for A, 5e-3 R/c for B)")

@@ -13,7 +13,8 @@ WALL_TABLE_RANGE = 1.0              # d0; also the wall cutoff
 # Model B: Gerl-Zippelius modal disk.
 MODAL_WALL_DECAY = 500.0            # a R
 MODAL_DT = 5.0e-3                   # R/c
-MODAL_MODES = 437                   # n <= 30, kR <= 30 (1189 for n, kR <= 50)
+MODAL_MODES = 437                   # the paper's n <= 30, kR <= 30 box (1189: n, kR <= 50)
+MODAL_TEMPERATURE_POINTS = 1459     # T0 = m c^2/k_B for model B takes m = M / 1459 (the R = 20 lattice)
 
 # Both models.
 WALL_STRENGTH_RATIO = 0.5           # V0 = a / 2

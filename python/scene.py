@@ -25,13 +25,17 @@ class Scene:
     temperature      T/T0 of the initial internal motion, >= 0
     seed             random seed for the initial internal motion
     radius           model A disk radius, d0 (integer, >= 3)
-    modes            model B mode count (437 or 1189 in the paper)
+    modes            model B: 437 or 1189 select the paper's (n, kR <= 30) and (n, kR <= 50)
+                     boxes (424 and 1166 modes here, see diskimpact.modal.modes); any other
+                     N takes the N lowest-frequency symmetric modes
     dt               time step; None takes the model's paper value
     wall_decay       a (1/d0 for A, 1/R for B); None takes the paper value
     wall_strength_ratio  V0 / a (paper: 1/2)
     wall_form        model A: "table" (fix wall/table) or "lepton" (exact exponential)
     table_points     model A: points of the linear wall table on [0, 1] d0
-    gap_tolerance    initial wall energy per point relative to m v^2/2
+    gap_tolerance    start where the wall energy is this fraction of the kinetic energy:
+                     per mass point (A, against m v^2/2) or of the whole disk (B, M v^2/2);
+                     contact is over once it is back below that level
     energy_drift_bound  a run whose |E - E0|/E0 exceeds this stops with an error
     sample_every     steps between samples of the time series
     max_steps        give up (with an error) if contact has not ended by then
