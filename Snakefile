@@ -23,3 +23,4 @@ rule all:
     input:
         FIGURES,
         f"{OUT}/tables/summary.json",
+        f"{OUT}/tables/critical_velocity.json",

@@ -11,6 +11,7 @@
     figure4 SWEEP.csv CRITICAL.csv OUT.png
     figure5 CRITICAL.csv CRITICAL.json OUT.png
     figure6 RECORD.json OUT.png           (a model A record with its final data file)
+    figure7 A_VS_B.csv OUT.png
 """
 
 import argparse
@@ -46,6 +47,7 @@ def _summary(args):
         "figure1": summary.cor_summary(tables.read_csv(args.cor)),
         "figure2": summary.force_summary(tables.read_csv(args.force)),
         "figure3": summary.contact_time_summary(tables.read_csv(args.contact)),
+        "a_vs_b": summary.a_vs_b_summary(tables.read_csv(args.avb)),
     }
     Path(args.out).write_text(json.dumps(_finite_or_null(result), indent=2) + "\n")
 
@@ -118,6 +120,10 @@ def _figure6(args):
                                  title, args.out)
 
 
+def _figure7(args):
+    figures.figure_a_vs_b(tables.read_csv(args.table), args.out)
+
+
 def build_parser():
     parser = argparse.ArgumentParser(prog="python -m diskimpact.analysis", description=__doc__)
     commands = parser.add_subparsers(dest="command", required=True)
@@ -132,7 +138,7 @@ def build_parser():
     p.set_defaults(func=_theory)
     p = commands.add_parser("summary")
     p.add_argument("out", type=Path)
-    for name in ("--cor", "--contact", "--force"):
+    for name in ("--cor", "--contact", "--force", "--avb"):
         p.add_argument(name, type=Path, required=True)
     p.set_defaults(func=_summary)
     p = commands.add_parser("critical")
@@ -146,7 +152,8 @@ def build_parser():
                                ("figure3", _figure3, ["table", "theory"]),
                                ("figure4", _figure4, ["sweep", "critical"]),
                                ("figure5", _figure5, ["critical", "summary"]),
-                               ("figure6", _figure6, ["record"])):
+                               ("figure6", _figure6, ["record"]),
+                               ("figure7", _figure7, ["table"])):
         p = commands.add_parser(name)
         for item in inputs:
             p.add_argument(item, type=Path)

@@ -186,3 +186,54 @@ def figure_deformed_disk(final_positions, initial_positions, radius, inverted_po
         ax.set_title(title, fontsize=9)
         ax.legend(fontsize=8, loc="upper right")
         save(fig, png_path)
+
+
+def figure_a_vs_b(rows, png_path):
+    """Figure 7: model A's COR against each knob that separates it from model B, per velocity."""
+    from .summary import variant_radius
+
+    velocities = sorted({r["impact_velocity"] for r in rows})
+    colours = dict(zip(velocities, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
+    reference = variant_radius(rows)
+    b_dt = min((r["dt"] for r in rows if r["model"] == "B"), default=None)
+    with plt.rc_context(STYLE):
+        fig, (ax_r, ax_w, ax_t) = plt.subplots(1, 3, figsize=(14, 4))
+        for v in velocities:
+            colour = colours[v]
+            at_v = [r for r in rows if r["impact_velocity"] == v]
+            default_a = [r for r in at_v if r["model"] == "A" and r["wall_decay"] == 100 and not r["lattice_angle"]]
+            default_a.sort(key=lambda r: r["radius"])
+            inverse = np.array([1 / r["radius"] for r in default_a])
+            cors = np.array([r["cor"] for r in default_a])
+            ax_r.plot(inverse, cors, "o", color=colour, label=f"model A, v = {v:g} c")
+            if len(default_a) >= 2:
+                slope, limit = np.polyfit(inverse, cors, 1)
+                grid = np.linspace(0, inverse.max(), 20)
+                ax_r.plot(grid, slope * grid + limit, "--", color=colour, lw=0.8)
+            model_b = [r for r in at_v if r["model"] == "B" and r["wall_decay"] == 500 and r["dt"] != b_dt]
+            for r in model_b:
+                ax_r.plot(0, r["cor"], "*", ms=11, color=colour,
+                          label=f"model B, {r['modes']} modes" if v == velocities[0] else None)
+            walls_a = sorted((r["wall_decay"] * r["radius"], r["cor"]) for r in at_v
+                             if r["model"] == "A" and not r["lattice_angle"] and r["radius"] == reference)
+            if walls_a:
+                ax_w.plot(*zip(*walls_a), "o-", color=colour, label=f"model A, R = {reference}, v = {v:g} c")
+            walls_b = sorted((r["wall_decay"], r["cor"]) for r in at_v if r["model"] == "B" and r["dt"] == b_dt)
+            if walls_b:
+                ax_w.plot(*zip(*walls_b), "*--", ms=10, color=colour, label=f"model B, v = {v:g} c")
+            angles = sorted((r["lattice_angle"] or 0.0, r["cor"]) for r in at_v
+                            if r["model"] == "A" and r["wall_decay"] == 100 and r["radius"] == reference)
+            if angles:
+                ax_t.plot(*zip(*angles), "o-", color=colour, label=f"v = {v:g} c")
+        ax_r.set_xlabel("1 / R (model A: lattice size; model B at 0)")
+        ax_r.set_title("lattice size (dashed: linear in 1/R)")
+        ax_w.set_xscale("log")
+        ax_w.set_xlabel("wall stiffness $a R$")
+        ax_w.set_title("wall stiffness")
+        ax_t.set_xlabel("lattice angle (degrees; 0: a bond along the wall)")
+        ax_t.set_title(f"faceted rim: orientation, R = {reference}")
+        for ax in (ax_r, ax_w, ax_t):
+            ax.set_ylabel("COR $e$")
+            ax.legend(fontsize=7)
+        fig.tight_layout()
+        save(fig, png_path)

@@ -1,6 +1,7 @@
 """The numbers the figures and results/README.md quote, from the tables, as one JSON object."""
 
 from collections import defaultdict
+import math
 
 import numpy as np
 
@@ -73,3 +74,51 @@ def force_summary(rows):
             "peak_force": max(r["force"] for r in run),
         }
     return summary
+
+
+def a_vs_b_summary(rows, default_wall_a=100.0, default_wall_b=500.0):
+    """Per velocity: model A at each radius (default wall, angle 0), its linear extrapolation
+    in 1/R to R -> infinity, model B at its default wall, and the effect of each other knob."""
+    by_v = defaultdict(lambda: {"radius": {}, "wall_a": {}, "angle": {}, "wall_b": {}})
+    reference = variant_radius(rows, default_wall_a)
+    for row in rows:
+        v = row["impact_velocity"]
+        if row["model"] == "A":
+            wall, angle = row["wall_decay"], row["lattice_angle"] or 0.0
+            if wall == default_wall_a and angle == 0:
+                by_v[v]["radius"][row["radius"]] = row["cor"]
+            if row["radius"] == reference and angle == 0:
+                by_v[v]["wall_a"][wall * row["radius"]] = row["cor"]
+            if row["radius"] == reference and wall == default_wall_a:
+                by_v[v]["angle"][angle] = row["cor"]
+        elif row["dt"] == min(r["dt"] for r in rows if r["model"] == "B"):
+            by_v[v]["wall_b"][row["wall_decay"]] = row["cor"]
+        if row["model"] == "B" and row["wall_decay"] == default_wall_b:
+            by_v[v].setdefault("b_default", {})[row["dt"]] = row["cor"]
+    summary = {}
+    for v, knobs in sorted(by_v.items()):
+        radii = sorted(knobs["radius"])
+        inverse = 1 / np.array(radii, dtype=float)
+        cors = np.array([knobs["radius"][r] for r in radii])
+        slope, limit = np.polyfit(inverse, cors, 1) if len(radii) >= 2 else (math.nan, math.nan)
+        b_default = knobs.get("b_default", {})
+        b_value = b_default[max(b_default)] if b_default else math.nan
+        summary[v] = {
+            "model_a_by_radius": dict(sorted(knobs["radius"].items())),
+            "model_a_extrapolated_R_to_infinity": float(limit),
+            "model_b": b_value,
+            "gap_at_largest_radius": knobs["radius"][radii[-1]] - b_value if radii else None,
+            "gap_extrapolated": float(limit - b_value),
+            "variant_radius": reference,
+            "model_a_by_wall_aR": dict(sorted(knobs["wall_a"].items())),
+            "model_a_by_lattice_angle": dict(sorted(knobs["angle"].items())),
+            "model_b_by_wall_aR_short_dt": dict(sorted(knobs["wall_b"].items())),
+        }
+    return summary
+
+
+def variant_radius(rows, default_wall_a=100.0):
+    """The radius at which model A's wall and lattice-angle variants were run (None if none)."""
+    radii = {r["radius"] for r in rows if r["model"] == "A"
+             and (r["wall_decay"] != default_wall_a or (r["lattice_angle"] or 0.0) != 0)}
+    return radii.pop() if len(radii) == 1 else None

@@ -5,11 +5,13 @@ from pathlib import Path
 
 from .base import RecordAnalysis
 
-COLUMNS = ("model", "radius", "modes", "impact_velocity", "temperature", "seed", "dt", "cor",
+COLUMNS = ("model", "radius", "modes", "impact_velocity", "temperature", "seed", "dt",
+           "wall_decay", "lattice_angle", "cor",
            "contact_time", "contact_time_lattice", "max_compression", "max_force",
            "energy_drift", "energy_drift_max", "steps", "wall_seconds",
            "inverted_triangles", "max_bond_strain", "shape_residual", "n_points")
-PARAM_COLUMNS = ("radius", "modes", "impact_velocity", "temperature", "seed", "dt")
+PARAM_COLUMNS = ("radius", "modes", "impact_velocity", "temperature", "seed", "dt", "wall_decay",
+                 "lattice_angle")
 EXTRA_COLUMNS = ("inverted_triangles", "max_bond_strain", "shape_residual")
 
 

@@ -65,6 +65,10 @@ def _add_scene_arguments(parser):
     parser.add_argument("--dt", type=float, default=None,
                         help="time step (default: the paper's, 1.6e-3 sqrt(m/kappa) for A, 5e-3 R/c for B)")
     parser.add_argument("--wall-form", default="table", help="model A wall: table (default) or lepton")
+    parser.add_argument("--wall-decay", type=float, default=None,
+                        help="wall decay rate a (default: 100/d0 for A, 500/R for B)")
+    parser.add_argument("--lattice-angle", type=float, default=0.0,
+                        help="model A: turn the lattice by this many degrees (default 0)")
 
 
 def _seed_list(text):
@@ -82,7 +86,8 @@ def _seed_list(text):
 
 def _scene(args, seed):
     return Scene(model=args.model, impact_velocity=args.velocity, temperature=args.temperature,
-                 seed=seed, radius=args.radius, modes=args.modes, dt=args.dt, wall_form=args.wall_form)
+                 seed=seed, radius=args.radius, modes=args.modes, dt=args.dt, wall_form=args.wall_form,
+                 wall_decay=args.wall_decay, lattice_angle=args.lattice_angle)
 
 
 def main(argv=None):

@@ -81,7 +81,7 @@ def run_impact(scene, out_prefix=None, verbose=False):
     if scene.model != "A":
         raise ValueError(f"lammps_driver runs model A, got model {scene.model!r}")
     started = time.perf_counter()
-    disk = build_disk(scene.radius)
+    disk = build_disk(scene.radius, scene.lattice_angle)
     with tempfile.TemporaryDirectory(prefix="diskimpact-A-") as scratch:
         work = Path(scratch)
         prefix = Path(out_prefix) if out_prefix is not None else work / "impact"

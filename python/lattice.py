@@ -46,8 +46,12 @@ def lattice_indices(radius):
     return np.column_stack((i[inside][order], j[inside][order]))
 
 
-def build_disk(radius):
-    """The model A disk of integer `radius` (d0)."""
+def build_disk(radius, angle=0.0):
+    """The model A disk of integer `radius` (d0), its lattice turned by `angle` degrees.
+
+    angle = 0 puts a bond direction along the wall (a flat facet of 4 sites at the bottom
+    for R = 20); angle = 30 puts a single site at the bottom. Counts and bonds do not change.
+    """
     if not isinstance(radius, (int, np.integer)) or radius < 1:
         raise ValueError(f"radius must be a positive integer (d0), got {radius!r}")
     ij = lattice_indices(int(radius))
@@ -59,6 +63,10 @@ def build_disk(radius):
         if (i + di, j + dj) in index
     ]
     positions = np.column_stack((ij[:, 0] + 0.5 * ij[:, 1], (math.sqrt(3.0) / 2.0) * ij[:, 1]))
+    if angle:
+        turn = math.radians(angle)
+        rotation = np.array([[math.cos(turn), -math.sin(turn)], [math.sin(turn), math.cos(turn)]])
+        positions = positions @ rotation.T
     return LatticeDisk(int(radius), positions, np.asarray(bonds, dtype=np.int64).reshape(-1, 2))
 
 

@@ -12,7 +12,7 @@ class SceneError(ValueError):
 MODELS = ("A", "B")
 WALL_FORMS = ("table", "lepton")
 MIN_RADIUS = 3
-MODEL_A_ONLY = ("radius", "wall_form", "table_points")
+MODEL_A_ONLY = ("radius", "wall_form", "table_points", "lattice_angle")
 MODEL_B_ONLY = ("modes",)
 
 
@@ -33,6 +33,7 @@ class Scene:
     wall_strength_ratio  V0 / a (paper: 1/2)
     wall_form        model A: "table" (fix wall/table) or "lepton" (exact exponential)
     table_points     model A: points of the linear wall table on [0, 1] d0
+    lattice_angle    model A: lattice turned by this many degrees (0: a bond along the wall)
     gap_tolerance    start where the wall energy is this fraction of the kinetic energy:
                      per mass point (A, against m v^2/2) or of the whole disk (B, M v^2/2);
                      contact is over once it is back below that level
@@ -52,6 +53,7 @@ class Scene:
     wall_strength_ratio: float = defaults.WALL_STRENGTH_RATIO
     wall_form: str = "table"
     table_points: int = defaults.WALL_TABLE_POINTS
+    lattice_angle: float = 0.0
     gap_tolerance: float = defaults.GAP_TOLERANCE
     energy_drift_bound: float = defaults.ENERGY_DRIFT_BOUND
     sample_every: int = 20
@@ -110,6 +112,8 @@ def validate(scene):
              f"wall_form must be one of {', '.join(WALL_FORMS)}, got {scene.wall_form!r}")
     _require(isinstance(scene.table_points, int) and scene.table_points >= 10,
              f"table_points must be an integer >= 10, got {scene.table_points!r}")
+    _require(_is_number(scene.lattice_angle) and -180 <= scene.lattice_angle <= 180,
+             f"lattice_angle must be in [-180, 180] degrees, got {scene.lattice_angle!r}")
     _require(_is_number(scene.gap_tolerance) and 0 < scene.gap_tolerance < 1,
              f"gap_tolerance must be in (0, 1), got {scene.gap_tolerance!r}")
     _require(_is_number(scene.energy_drift_bound) and scene.energy_drift_bound > 0,

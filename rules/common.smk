@@ -42,7 +42,10 @@ COR_RECORDS = [model_a_record(COR["model_a_radius"], v) for v in COR["velocities
     model_b_record(n, v) for n in COR["model_b_modes"] for v in COR["velocities"]
 ]
 FORCE_RECORDS = [model_b_record(FORCE["model_b_modes"], v) for v in FORCE["velocities"]]
-CONTACT_RECORDS = [model_a_record(r, v) for r in CONTACT["radii"] for v in CONTACT["velocities"]]
+CONTACT_RECORDS = [
+    f"{OUT}/runs/A_dt{fmt(CONTACT['dt'])}/R{r}/T0/v{fmt(v)}_s1.json"
+    for r in CONTACT["radii"] for v in CONTACT["velocities"]
+]
 
 FIGURE_NAMES = ["fig1_cor_vs_velocity", "fig2_force_vs_compression", "fig3_contact_time"]
 FIGURES = [f"{OUT}/figures/{name}.{ext}" for name in FIGURE_NAMES for ext in ("png", "pdf")]
@@ -73,4 +76,27 @@ DEFORMED_EXAMPLE = model_a_record(SWEEP["model_a_radius"], EXAMPLE["velocity"],
                                   EXAMPLE["temperature"], EXAMPLE["seed"])
 
 FIGURE_NAMES += ["fig4_cor_vs_scaled_velocity", "fig5_critical_velocity", "fig6_deformed_disk"]
+FIGURES = [f"{OUT}/figures/{name}.{ext}" for name in FIGURE_NAMES for ext in ("png", "pdf")]
+
+# Figure 1's models side by side, one knob at a time (T = 0, seed 1).
+AVB = PROFILE["a_vs_b"]
+
+
+def model_a_variant(knob, value, velocity):
+    return f"{OUT}/runs/A_variants/{knob}{fmt(value)}/R{COR['model_a_radius']}/v{fmt(velocity)}.json"
+
+
+def model_b_variant(wall_decay, velocity):
+    return f"{OUT}/runs/B_variants/a{fmt(wall_decay)}/N{AVB['model_b_modes']}/v{fmt(velocity)}.json"
+
+
+AVB_RECORDS = (
+    [model_a_record(r, v) for r in sorted(set(AVB["model_a_radii"]) | {COR["model_a_radius"]})
+     for v in AVB["velocities"]]
+    + [model_a_variant("a", a, v) for a in AVB["model_a_wall_decays"] for v in AVB["velocities"]]
+    + [model_a_variant("rot", t, v) for t in AVB["model_a_lattice_angles"] for v in AVB["velocities"]]
+    + [model_b_variant(a, v) for a in AVB["model_b_wall_decays"] for v in AVB["velocities"]]
+    + [model_b_record(AVB["model_b_modes"], v) for v in AVB["velocities"]]
+)
+FIGURE_NAMES += ["fig7_a_vs_b"]
 FIGURES = [f"{OUT}/figures/{name}.{ext}" for name in FIGURE_NAMES for ext in ("png", "pdf")]

@@ -62,3 +62,13 @@ rule figure_deformed_disk:
         pdf=f"{OUT}/figures/fig6_deformed_disk.pdf",
     shell:
         "{ANALYSIS} figure6 {input.record} {output.png}"
+
+
+rule figure_a_vs_b:
+    input:
+        rules.a_vs_b_table.output,
+    output:
+        png=report(f"{OUT}/figures/fig7_a_vs_b.png", caption="../report/fig7.rst", category="Figures"),
+        pdf=f"{OUT}/figures/fig7_a_vs_b.pdf",
+    shell:
+        "{ANALYSIS} figure7 {input} {output.png}"

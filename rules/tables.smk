@@ -42,10 +42,12 @@ rule summary:
         cor=rules.cor_table.output,
         contact=rules.contact_time_table.output,
         force=rules.force_series_table.output,
+        avb=f"{OUT}/tables/a_vs_b.csv",
     output:
         f"{OUT}/tables/summary.json",
     shell:
-        "{ANALYSIS} summary {output} --cor {input.cor} --contact {input.contact} --force {input.force}"
+        "{ANALYSIS} summary {output} --cor {input.cor} --contact {input.contact} --force {input.force} "
+        "--avb {input.avb}"
 
 
 rule sweep_table:
@@ -69,3 +71,12 @@ rule critical_velocity:
     shell:
         "{ANALYSIS} critical {input} {output.table} {output.summary} "
         "--high {params.high} --low {params.low}"
+
+
+rule a_vs_b_table:
+    input:
+        AVB_RECORDS,
+    output:
+        f"{OUT}/tables/a_vs_b.csv",
+    shell:
+        "{ANALYSIS} table {output} {input}"

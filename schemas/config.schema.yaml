@@ -34,7 +34,7 @@ $defs:
     enum: [437, 1189]
   profile:
     type: object
-    required: [results, cor_vs_velocity, force_vs_compression, contact_time, temperature_sweep]
+    required: [results, cor_vs_velocity, force_vs_compression, contact_time, temperature_sweep, a_vs_b]
     additionalProperties: false
     properties:
       results: {type: string}
@@ -59,9 +59,10 @@ $defs:
           model_b_modes: {$ref: "#/$defs/modes"}
       contact_time:
         type: object
-        required: [radii, velocities]
+        required: [radii, velocities, dt]
         additionalProperties: false
         properties:
+          dt: {type: number, exclusiveMinimum: 0, description: "model A time step, sqrt(m/kappa)"}
           radii:
             type: array
             minItems: 2
@@ -70,10 +71,11 @@ $defs:
           velocities: {$ref: "#/$defs/velocities"}
       temperature_sweep:
         type: object
-        required: [model_a_radius, model_b_modes, temperatures, velocities, low_velocities,
-                   samples, deformed_example]
+        required: [model_a_radius, model_a_dt, model_b_modes, temperatures, velocities,
+                   low_velocities, samples, deformed_example]
         additionalProperties: false
         properties:
+          model_a_dt: {type: number, exclusiveMinimum: 0}
           model_a_radius: {$ref: "#/$defs/radius"}
           model_b_modes: {$ref: "#/$defs/modes"}
           temperatures:
@@ -92,3 +94,30 @@ $defs:
               temperature: {type: number, minimum: 0}
               velocity: {$ref: "#/$defs/velocity"}
               seed: {type: integer, minimum: 1}
+      a_vs_b:
+        type: object
+        required: [velocities, model_a_radii, model_a_wall_decays, model_a_lattice_angles,
+                   model_b_modes, model_b_wall_decays, model_b_dt]
+        additionalProperties: false
+        properties:
+          velocities: {$ref: "#/$defs/velocities"}
+          model_a_radii:
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {$ref: "#/$defs/radius"}
+          model_a_wall_decays:
+            type: array
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
+          model_a_lattice_angles:
+            type: array
+            uniqueItems: true
+            items: {type: number, minimum: -180, maximum: 180}
+          model_b_modes: {$ref: "#/$defs/modes"}
+          model_b_wall_decays:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
+          model_b_dt: {type: number, exclusiveMinimum: 0}
