@@ -18,6 +18,7 @@ def test_crossing_velocity_interpolates_in_log_velocity():
     v = np.array([0.1, 0.2])
     assert critical.crossing_velocity(v, [0.0, 0.2], margin=0.1) == pytest.approx(math.sqrt(0.02))
     assert math.isnan(critical.crossing_velocity(v, [0.0, 0.05]))
+    assert math.isnan(critical.crossing_velocity(v, [0.3, 0.4]))  # below the grid
 
 
 def test_critical_velocity_found_with_bootstrap_interval():
