@@ -59,10 +59,11 @@ def run_impact(scene, out_prefix=None, *, spacing=None, order=4, table=None):
     probe = hamiltonian.build_system(table, scene.wall_decay, scene.wall_strength, 0.1)
     q0, p0 = thermal.thermal_modes(scene.temperature, probe, scene.seed)
     estimate = rim.quasistatic_compression(scene.impact_velocity, mass, table.sigma)
-    half_width = rim.window_half_width(estimate, _thermal_roughness(q0, p0, probe, table),
-                                       scene.wall_decay)
+    roughness = _thermal_roughness(q0, p0, probe, table)
+    half_width = rim.window_half_width(estimate, roughness, scene.wall_decay)
+    margin = roughness if scene.temperature > 0 else 0.0
     system, trajectory, start_height, restarts = _run_widening_window(
-        scene, table, q0, p0, stop_energy, half_width, spacing, order)
+        scene, table, q0, p0, stop_energy, half_width, spacing, order, margin)
     record = _build_record(scene, table, selection, system, trajectory, start_height, estimate,
                            restarts, order, time.perf_counter() - started)
     if out_prefix is not None:
@@ -70,20 +71,25 @@ def run_impact(scene, out_prefix=None, *, spacing=None, order=4, table=None):
     return record
 
 
-def _run_widening_window(scene, table, q0, p0, stop_energy, half_width, spacing, order):
+def _run_widening_window(scene, table, q0, p0, stop_energy, half_width, spacing, order, margin):
     """Integrate the impact; redo it on a wider window while the window's ends carry more
     than rim.EDGE_TOLERANCE of the wall integral (at pi/2 the window is the whole lower rim,
-    the model's own integral). Returns (system, trajectory, start height, restarts)."""
+    the model's own integral). Returns (system, trajectory, start height, restarts).
+
+    margin (R) raises the start above the height where the wall energy is negligible, so that
+    thermal rim motion cannot reach the wall early; with a margin the contact is only over
+    once the disk is back at its start height."""
     restarts = 0
     while True:
         system = hamiltonian.build_system(table, scene.wall_decay, scene.wall_strength, half_width,
                                           spacing)
-        start_height = _start_height(system, q0, stop_energy)
+        start_height = _start_height(system, q0, stop_energy) + margin
         state = hamiltonian.State(start_height, -system.mass * scene.impact_velocity, q0, p0)
         with _one_blas_thread():
             trajectory = integrate.run_impact_dynamics(
                 system, state, scene.dt, stop_energy, sample_every=scene.sample_every,
-                max_steps=scene.max_steps, drift_bound=scene.energy_drift_bound, order=order)
+                max_steps=scene.max_steps, drift_bound=scene.energy_drift_bound, order=order,
+                return_height=start_height if margin > 0 else None)
         if (trajectory.max_edge_share <= rim.EDGE_TOLERANCE
                 or system.quadrature.half_width >= math.pi / 2):
             return system, trajectory, start_height, restarts

@@ -124,11 +124,12 @@ def stage_lengths(dt, order):
 
 
 def run_impact_dynamics(system, state, dt, stop_energy, sample_every=10, max_steps=10**7,
-                        drift_bound=1e-3, order=4):
+                        drift_bound=1e-3, order=4, return_height=None):
     """Integrate from `state` until contact is over; return a Trajectory.
 
-    Contact is over when the centre of mass moves away (p0 > 0) and the wall energy is back
-    below stop_energy. Every `sample_every` steps (and at the end) the series get a sample
+    Contact is over when the centre of mass moves away (p0 > 0), the wall energy is back
+    below stop_energy and, if return_height is given, y0 is back up at return_height (a
+    thermal rim can leave the wall and touch it again while the disk is still slow). Every `sample_every` steps (and at the end) the series get a sample
     and the energy is checked: a non-finite value or |H - H0| / H0 > drift_bound raises
     InstabilityError; running past max_steps raises ContactNotOverError.
     The same steps as composition_step, done in place with the free rotations precomputed.
@@ -160,7 +161,7 @@ def run_impact_dynamics(system, state, dt, stop_energy, sample_every=10, max_ste
             p += kick_dt[-1] * force_q
             step += 1
             max_force, min_y0, max_edge = max(max_force, force_y), min(min_y0, y0), max(max_edge, edge)
-            done = p0 > 0 and energy_wall <= stop_energy
+            done = p0 > 0 and energy_wall <= stop_energy and (return_height is None or y0 >= return_height)
             if done or step % sample_every == 0:
                 record(step, y0, p0, q, p, energy_wall, force_y)
             if done:

@@ -17,7 +17,7 @@ import numpy as np
 
 from . import contact, units
 from .errors import ContactNotOverError, InstabilityError
-from .lammps_files import gap_for, write_disk_data, write_wall_table
+from .lammps_files import THERMAL_MARGIN, gap_for, write_disk_data, write_wall_table
 from .lattice import build_disk, plastic_measures
 from .record import ImpactRecord, git_commit, require_finite, software_versions
 
@@ -61,6 +61,7 @@ def deck_variables(scene, datafile, tablefile, out_prefix):
         "datafile": str(datafile),
         "tablefile": str(tablefile),
         "eps": repr(float(scene.gap_tolerance)),
+        "margin": repr(THERMAL_MARGIN),
         "every": str(scene.sample_every),
         "maxsteps": str(scene.max_steps),
         "driftmax": repr(float(scene.energy_drift_bound)),
@@ -152,7 +153,9 @@ def _build_record(scene, disk, result, series, wall_seconds, lammps_version):
         "rim_depth": disk.rim_depth,
         "gap": result["gap"],
         "gap_formula": gap_for(scene.impact_velocity, scene.wall_decay, scene.wall_strength,
-                               scene.gap_tolerance),
+                               scene.gap_tolerance, scene.temperature),
+        "contact_over": "v_cm > 0, wall energy below its start level"
+                        + (", centre of mass back at its start height" if scene.temperature > 0 else ""),
         "integrator": "velocity Verlet (LAMMPS fix nve)",
         "contact_force_fraction": contact.CONTACT_FORCE_FRACTION,
         "deck": DECK.name,

@@ -72,6 +72,11 @@ def write_wall_table(path, wall_decay, wall_strength,
     Path(path).write_text("\n".join(header + rows) + "\n")
 
 
-def gap_for(impact_velocity, wall_decay, wall_strength, tolerance):
-    """Start gap g (d0) with V0 exp(-a g) = tolerance * m v^2 / 2 per mass point (m = 1)."""
-    return math.log(wall_strength / (tolerance * 0.5 * impact_velocity**2)) / wall_decay
+THERMAL_MARGIN = 3.0  # d0 per sqrt(T/T0); a rim point's thermal dips reach about 2 sqrt(T) d0
+
+
+def gap_for(impact_velocity, wall_decay, wall_strength, tolerance, temperature=0.0):
+    """Start gap g (d0): V0 exp(-a g) = tolerance * m v^2 / 2 per mass point (m = 1), plus
+    THERMAL_MARGIN sqrt(T) so that no thermal excursion reaches the wall before the impact."""
+    return (math.log(wall_strength / (tolerance * 0.5 * impact_velocity**2)) / wall_decay
+            + THERMAL_MARGIN * math.sqrt(temperature))

@@ -130,3 +130,10 @@ def test_model_a_scene_rejected():
 def test_unsupported_mode_count_rejected_by_run():
     with pytest.raises(SceneError, match="not supported"):
         modal.run_impact(Scene(model="B", impact_velocity=0.1, modes=10**6))
+
+
+def test_thermal_contact_ends_only_back_at_the_start_height(tmp_path):
+    record = modal.run_impact(Scene(model="B", modes=60, impact_velocity=0.005, temperature=0.02, seed=2),
+                        out_prefix=tmp_path / "hot")
+    series = np.load(tmp_path / record.outputs["series"])
+    assert series["compression"][-1] <= series["compression"][0] + 1e-12

@@ -128,3 +128,14 @@ def test_hot_fast_impact_deforms_plastically_and_cold_slow_one_does_not(small_sc
     assert cold_slow.extra["inverted_triangles"] == 0
     assert cold_slow.extra["shape_residual"] < 0.05
     assert hot_fast.cor < cold_slow.cor
+
+
+def test_thermal_contact_ends_only_back_at_the_start_height(small_scene, tmp_path):
+    # A thermal rim can leave the wall and touch it again while the disk is still slow;
+    # the run must not stop (and report a COR) in between.
+    record = run_impact(small_scene(radius=8, impact_velocity=0.005, temperature=0.02, seed=2),
+                        out_prefix=tmp_path / "hot")
+    series = np.load(tmp_path / record.outputs["series"])
+    assert series["compression"][-1] <= series["compression"][0]
+    assert record.params["gap"] == pytest.approx(record.params["gap_formula"])
+    assert record.params["gap"] > 3 * 0.02**0.5
