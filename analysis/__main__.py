@@ -62,7 +62,8 @@ def _figure2(args):
 
 def _figure3(args):
     rows = tables.read_csv(args.table)
-    fit = contact_time_fit([r["impact_velocity"] for r in rows], [r["contact_time"] for r in rows])
+    elastic = [r for r in rows if not summary.is_plastic(r)]
+    fit = contact_time_fit([r["impact_velocity"] for r in elastic], [r["contact_time"] for r in elastic])
     figures.figure_contact_time(rows, tables.read_csv(args.theory), fit, args.out)
 
 

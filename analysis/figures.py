@@ -27,16 +27,22 @@ def save(fig, png_path):
 def figure_cor_vs_velocity(rows, png_path):
     """Figure 1: COR against v/c at T = 0, model A and model B for each mode count."""
     curves = defaultdict(list)
+    plastic = []
     for row in rows:
         label = (f"model A, R = {row['radius']} d0" if row["model"] == "A"
                  else f"model B, {row['modes']} modes")
         curves[label].append((row["impact_velocity"], row["cor"]))
+        if row.get("inverted_triangles"):
+            plastic.append((row["impact_velocity"], row["cor"]))
     markers = iter("osD^v")
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(5.5, 4))
         for label, points in sorted(curves.items()):
             v, e = zip(*sorted(points))
             ax.plot(v, e, marker=next(markers), ms=4, label=label)
+        if plastic:
+            ax.plot(*zip(*plastic), "o", ms=10, mfc="none", color="tab:red",
+                    label="model A deformed plastically")
         ax.set_xscale("log")
         ax.set_xlabel("impact velocity $v/c$")
         ax.set_ylabel("coefficient of restitution $e$")
@@ -78,13 +84,19 @@ def figure_force_vs_compression(rows, png_path):
 def figure_contact_time(rows, theory_rows, fit, png_path):
     """Figure 3: contact time against v for each radius, with the Gerl-Zippelius law and its fit."""
     by_radius = defaultdict(list)
+    plastic = []
     for row in rows:
         by_radius[row["radius"]].append((row["impact_velocity"], row["contact_time"]))
+        if row.get("inverted_triangles"):
+            plastic.append((row["impact_velocity"], row["contact_time"]))
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(5.5, 4))
         for (radius, points), marker in zip(sorted(by_radius.items()), "osD^v<>"):
             v, tau = zip(*sorted(points))
             ax.plot(v, tau, marker, ms=5, label=f"model A, R = {radius} d0")
+        if plastic:
+            ax.plot(*zip(*plastic), "o", ms=11, mfc="none", color="tab:red",
+                    label="plastic (left out of the fit)")
         v = np.array(sorted(r["impact_velocity"] for r in theory_rows))
         v_grid = np.geomspace(v.min(), v.max(), 100)
         formula = theory.gerl_zippelius_contact_time(v_grid)

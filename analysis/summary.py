@@ -6,17 +6,31 @@ import math
 import numpy as np
 
 from .fits import contact_time_fit
+from .theory import gerl_zippelius_contact_time
 
 HIGH_VELOCITY = 0.1  # the seed: models A and B "almost identical" for v >= 0.1 c
 
 
+def is_plastic(row):
+    """A model A run that left inverted lattice triangles behind."""
+    return bool(row.get("inverted_triangles"))
+
+
 def cor_summary(rows):
-    """COR per velocity for each model (A: 'A R<radius>', B: 'B <modes>'), and the differences."""
+    """COR per velocity for each model (A: 'A R<radius>', B: 'B <modes>'), and the differences.
+
+    The A - B difference at high velocity is given over all velocities and over those where
+    model A stayed elastic (no inverted triangles), since model B cannot deform plastically.
+    """
     curves = defaultdict(dict)
+    plastic = set()
     for row in rows:
         label = f"A R{row['radius']}" if row["model"] == "A" else f"B {row['modes']}"
         curves[label][row["impact_velocity"]] = row["cor"]
-    summary = {"cor": {label: dict(sorted(c.items())) for label, c in sorted(curves.items())}}
+        if is_plastic(row):
+            plastic.add(row["impact_velocity"])
+    summary = {"cor": {label: dict(sorted(c.items())) for label, c in sorted(curves.items())},
+               "model_a_plastic_at": sorted(plastic)}
     a_labels = [l for l in curves if l.startswith("A")]
     b_labels = sorted((l for l in curves if l.startswith("B")), key=lambda l: int(l.split()[1]))
     if a_labels and b_labels:
@@ -25,6 +39,8 @@ def cor_summary(rows):
         high = [v for v in shared if v >= HIGH_VELOCITY]
         summary["a_minus_b"] = {v: a[v] - b[v] for v in shared}
         summary["max_abs_a_minus_b_high_velocity"] = max((abs(a[v] - b[v]) for v in high), default=None)
+        summary["max_abs_a_minus_b_high_velocity_elastic"] = max(
+            (abs(a[v] - b[v]) for v in high if v not in plastic), default=None)
         summary["a_b_compared"] = [a_labels[0], b_labels[-1]]
     if len(b_labels) >= 2:
         low, high_modes = curves[b_labels[0]], curves[b_labels[-1]]
@@ -34,23 +50,38 @@ def cor_summary(rows):
 
 
 def contact_time_summary(rows):
-    """Fit of tau = alpha (pi R/c) sqrt(ln(4c/v)) over all radii together and per radius."""
+    """Fit of tau = alpha (pi R/c) sqrt(ln(4c/v)) over all radii together and per radius.
+
+    Plastic runs (inverted triangles) are left out of the fits and listed apart; the law is
+    for an elastic contact. Growth with R is checked in lattice time (in R/c it need not grow).
+    """
     by_radius = defaultdict(list)
+    lattice = defaultdict(dict)
+    plastic = []
     for row in rows:
+        lattice[row["radius"]][row["impact_velocity"]] = row["contact_time_lattice"]
+        if is_plastic(row):
+            plastic.append({"radius": row["radius"], "impact_velocity": row["impact_velocity"],
+                            "contact_time": row["contact_time"], "cor": row["cor"]})
+            continue
         by_radius[row["radius"]].append((row["impact_velocity"], row["contact_time"]))
     everything = [pair for pairs in by_radius.values() for pair in pairs]
     v, tau = zip(*everything)
-    summary = {"all_radii": contact_time_fit(v, tau), "per_radius": {}}
+    summary = {"all_radii": contact_time_fit(v, tau), "per_radius": {}, "plastic_runs_left_out": plastic}
+    formula = {velocity: float(gerl_zippelius_contact_time(velocity)) for velocity in set(v)}
+    alpha = summary["all_radii"]["alpha"]
+    summary["deviation_from_fit_by_velocity"] = {
+        velocity: max(abs(t / (alpha * formula[velocity]) - 1) for vv, t in everything if vv == velocity)
+        for velocity in sorted(formula)}
     for radius, pairs in sorted(by_radius.items()):
         v, tau = zip(*sorted(pairs))
         summary["per_radius"][radius] = contact_time_fit(v, tau) | {
             "contact_time": dict(zip(v, tau)),
             "increases_as_velocity_falls": bool(np.all(np.diff(tau) < 0)),
         }
-    radii = sorted(by_radius)
-    summary["increases_with_radius"] = all(
-        dict(by_radius[r1])[v] < dict(by_radius[r2])[v]
-        for r1, r2 in zip(radii, radii[1:]) for v in dict(by_radius[r1]) if v in dict(by_radius[r2]))
+    radii = sorted(lattice)
+    summary["lattice_time_increases_with_radius"] = all(
+        lattice[r1][v] < lattice[r2][v] for r1, r2 in zip(radii, radii[1:]) for v in lattice[r1] if v in lattice[r2])
     return summary
 
 

@@ -37,8 +37,16 @@ def test_a_vs_b_extrapolates_model_a_linearly_in_inverse_radius():
 def test_contact_time_summary_fits_every_radius():
     import math
 
-    rows = [{"radius": r, "impact_velocity": v, "contact_time": 1.02 * math.pi * math.sqrt(math.log(4 / v)) * (1 + 0.01 * r / 40)}
+    rows = [{"radius": r, "impact_velocity": v, "inverted_triangles": 0,
+             "contact_time": 1.02 * math.pi * math.sqrt(math.log(4 / v)) * (1 + 0.01 * r / 40)}
             for r in (40, 80) for v in (0.01, 0.1)]
+    for row in rows:
+        row["contact_time_lattice"] = row["contact_time"] * row["radius"]
+    rows.append({"radius": 80, "impact_velocity": 0.2, "inverted_triangles": 2006, "contact_time": 5.3,
+                 "contact_time_lattice": 424.0, "cor": 0.5})
     result = summary.contact_time_summary(rows)
     assert result["all_radii"]["alpha"] == pytest.approx(1.02 * 1.015, rel=1e-6)
+    assert result["all_radii"]["points"] == 4  # the plastic run is left out
+    assert result["plastic_runs_left_out"][0]["radius"] == 80
     assert result["per_radius"][40]["increases_as_velocity_falls"]
+    assert result["lattice_time_increases_with_radius"]
