@@ -59,7 +59,8 @@ def contact_time_summary(rows):
     lattice = defaultdict(dict)
     plastic = []
     for row in rows:
-        lattice[row["radius"]][row["impact_velocity"]] = row["contact_time_lattice"]
+        if not is_plastic(row):
+            lattice[row["radius"]][row["impact_velocity"]] = row["contact_time_lattice"]
         if is_plastic(row):
             plastic.append({"radius": row["radius"], "impact_velocity": row["impact_velocity"],
                             "contact_time": row["contact_time"], "cor": row["cor"]})
