@@ -176,16 +176,16 @@ def figure_critical_velocity(critical_rows, fit, png_path):
 def figure_deformed_disk(final_positions, initial_positions, radius, inverted_points, title, png_path):
     """Figure 6: the initial circle and the final mass points after a plastic impact.
 
-    The circle of radius R is drawn touching the wall y = 0 below the final centre of mass,
-    where the undeformed disk would sit; the final points are where the run ended.
+    The final points are where the run ended (the disk has left the wall). The circle of
+    radius R is aligned with the top of the disk, which the impact leaves undeformed, so the
+    flattened and dented bottom shows as the space between points and circle.
     """
-    centre = np.array([final_positions[:, 0].mean(), radius])
+    centre = np.array([final_positions[:, 0].mean(), final_positions[:, 1].max() - radius])
     with plt.rc_context(STYLE | {"axes.grid": False}):
         fig, ax = plt.subplots(figsize=(5.5, 5.8))
         phi = np.linspace(0, 2 * np.pi, 400)
         ax.plot(centre[0] + radius * np.cos(phi), centre[1] + radius * np.sin(phi), "k-", lw=1,
-                label="initial circle, touching the wall")
-        ax.axhline(0.0, color="0.3", lw=2, label="wall $y = 0$")
+                label="initial circle, aligned at the top")
         ax.plot(final_positions[:, 0], final_positions[:, 1], "+", ms=3, color="tab:blue",
                 label="mass points after the impact")
         if len(inverted_points):
@@ -195,8 +195,8 @@ def figure_deformed_disk(final_positions, initial_positions, radius, inverted_po
         ax.set_aspect("equal")
         ax.set_xlabel("$x/d_0$")
         ax.set_ylabel("$y/d_0$")
-        ax.set_title(title, fontsize=9)
-        ax.legend(fontsize=8, loc="upper right")
+        ax.set_title(title, fontsize=8)
+        ax.legend(fontsize=8, loc="lower center")
         save(fig, png_path)
 
 
