@@ -100,3 +100,10 @@ def test_changing_one_velocity_reruns_only_its_jobs(quick_results, tmp_path):
 def test_up_to_date_results_rerun_nothing(quick_results):
     result = snakemake("-n", "--config", "profile=quick", f"results={quick_results}")
     assert "Nothing to be done" in result.stdout + result.stderr
+
+
+def test_report_builds_with_every_figure(quick_results, tmp_path):
+    report = tmp_path / "report.html"
+    snakemake("--report", str(report), "--config", "profile=quick", f"results={quick_results}")
+    html = report.read_text(errors="replace")
+    assert all(f"fig{k}_" in html for k in range(1, 8))
