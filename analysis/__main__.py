@@ -3,7 +3,7 @@
     table OUT.csv RECORD.json...            one row per record
     force-series OUT.csv RECORD.json...     force vs compression with Hertz and quasi-static
     theory OUT.csv V...                     contact times of the continuum theories
-    summary OUT.json --cor CSV --contact CSV --force CSV
+    summary OUT.json --cor CSV --contact CSV --force CSV --avb CSV
     figure1 COR.csv OUT.png                 (and OUT.pdf)
     figure2 FORCE.csv OUT.png
     figure3 CONTACT.csv THEORY.csv OUT.png

@@ -73,12 +73,15 @@ def linear_fit_with_bootstrap(temperatures, values, replicas):
     a, b = np.polyfit(t, np.asarray(values, dtype=float), 1)
     boot = np.asarray(replicas, dtype=float)
     good = np.all(np.isfinite(boot), axis=0)
-    fits = np.array([np.polyfit(t, boot[:, r], 1) for r in np.flatnonzero(good)])
-    a_low, a_high = np.percentile(fits[:, 0], [2.5, 97.5])
-    b_low, b_high = np.percentile(fits[:, 1], [2.5, 97.5])
+    fits = np.array([np.polyfit(t, boot[:, r], 1) for r in np.flatnonzero(good)]).reshape(-1, 2)
+    if len(fits):
+        a_95 = [float(x) for x in np.percentile(fits[:, 0], [2.5, 97.5])]
+        b_95 = [float(x) for x in np.percentile(fits[:, 1], [2.5, 97.5])]
+    else:  # no replica has a v_cr at every temperature: no interval
+        a_95 = b_95 = [math.nan, math.nan]
     residual = np.asarray(values) - (a * t + b)
-    return {"a": float(a), "b": float(b), "a_95": [float(a_low), float(a_high)],
-            "b_95": [float(b_low), float(b_high)], "replicas_used": int(good.sum()),
+    return {"a": float(a), "b": float(b), "a_95": a_95,
+            "b_95": b_95, "replicas_used": int(good.sum()),
             "max_residual": float(np.max(np.abs(residual))),
             "temperatures": t.tolist()}
 

@@ -25,7 +25,7 @@ DECK = Path(__file__).resolve().parents[1] / "lammps_inputs" / "impact_A.lmp"
 SERIES_COLUMNS = ("step", "time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift")
 # LAMMPS errors that mean the dynamics failed rather than the input.
 INSTABILITY_MARKERS = ("inside fix wall", "Lost atoms", "Out of range", "halt condition",
-                       "Bond atoms", "Non-numeric", "nan")
+                       "Bond atoms", "Non-numeric")
 
 _lammps_class = None
 

@@ -1,6 +1,7 @@
 """What to simulate: one impact of one disk on the wall, as a frozen dataclass."""
 
 from dataclasses import asdict, dataclass, replace
+import math
 
 from . import defaults
 
@@ -12,6 +13,7 @@ class SceneError(ValueError):
 MODELS = ("A", "B")
 WALL_FORMS = ("table", "lepton")
 MIN_RADIUS = 3
+MIN_VELOCITY = 1e-6
 MODEL_A_ONLY = ("radius", "wall_form", "table_points", "lattice_angle")
 MODEL_B_ONLY = ("modes",)
 
@@ -92,10 +94,13 @@ def validate(scene):
     _require(scene.model in MODELS, f"model must be one of {', '.join(MODELS)}, got {scene.model!r}")
     _require(_is_number(scene.impact_velocity) and scene.impact_velocity > 0,
              f"impact_velocity must be > 0 (units of c), got {scene.impact_velocity!r}")
+    _require(scene.impact_velocity >= MIN_VELOCITY,
+             f"impact_velocity must be >= {MIN_VELOCITY:g} c (slower contacts are all wall), "
+             f"got {scene.impact_velocity!r}")
     _require(scene.impact_velocity < 1,
              f"impact_velocity must be below the sound speed c, got {scene.impact_velocity!r}")
     _require(_is_number(scene.temperature) and scene.temperature >= 0,
-             f"temperature must be >= 0 (units of T0), got {scene.temperature!r}")
+             f"temperature must be a finite number >= 0 (units of T0), got {scene.temperature!r}")
     _require(isinstance(scene.seed, int) and 0 < scene.seed < 2**31,
              f"seed must be an integer in 1 .. 2^31-1, got {scene.seed!r}")
     _require(isinstance(scene.radius, int) and scene.radius >= MIN_RADIUS,
@@ -103,9 +108,9 @@ def validate(scene):
     _require(isinstance(scene.modes, int) and scene.modes >= 1,
              f"modes must be a positive integer, got {scene.modes!r}")
     _require(scene.dt is None or (_is_number(scene.dt) and scene.dt > 0),
-             f"dt must be > 0, got {scene.dt!r}")
+             f"dt must be a finite number > 0, got {scene.dt!r}")
     _require(scene.wall_decay is None or (_is_number(scene.wall_decay) and scene.wall_decay > 0),
-             f"wall_decay must be > 0, got {scene.wall_decay!r}")
+             f"wall_decay must be a finite number > 0, got {scene.wall_decay!r}")
     _require(_is_number(scene.wall_strength_ratio) and scene.wall_strength_ratio > 0,
              f"wall_strength_ratio must be > 0, got {scene.wall_strength_ratio!r}")
     _require(scene.wall_form in WALL_FORMS,
@@ -125,4 +130,5 @@ def validate(scene):
 
 
 def _is_number(value):
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and value == value
+    """A finite int or float (not a bool, NaN or infinity)."""
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)

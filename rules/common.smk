@@ -9,6 +9,8 @@ OUT = config.get("results") or PROFILE["results"]
 # Every job calls the package through the Python that runs Snakemake, so nothing depends on PATH.
 PYTHON = sys.executable
 DISKIMPACT = f"{PYTHON} -m diskimpact.cli"
+# An edited deck reruns the model A impacts; an edited package does not (use -R RULE then).
+DECK = "lammps_inputs/impact_A.lmp"
 ANALYSIS = f"{PYTHON} -m diskimpact.analysis"
 # One run per core: numerical libraries must not start threads of their own.
 shell.prefix("export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1; ")
@@ -22,8 +24,8 @@ wildcard_constraints:
 
 
 def fmt(number):
-    """How a number appears in a path: 0.1 -> '0.1', 1e-05 -> '1e-05'."""
-    return f"{number:g}"
+    """How a number appears in a path: 0.1 -> '0.1', 1e-05 -> '1e-05' (15 significant digits)."""
+    return f"{number:.15g}"
 
 
 def model_a_record(radius, velocity, temperature=0, seed=1):

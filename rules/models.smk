@@ -2,6 +2,8 @@
 
 
 rule model_a_impact:
+    input:
+        deck=DECK,
     output:
         record=f"{OUT}/runs/A/R{{radius}}/T{{temperature}}/v{{velocity}}_s{{seed}}.json",
         series=f"{OUT}/runs/A/R{{radius}}/T{{temperature}}/v{{velocity}}_s{{seed}}.npz",
@@ -19,6 +21,8 @@ rule model_a_impact:
 
 
 rule model_a_impact_dt:
+    input:
+        deck=DECK,
     output:
         record=f"{OUT}/runs/A_dt{{dt}}/R{{radius}}/T{{temperature}}/v{{velocity}}_s{{seed}}.json",
     wildcard_constraints:
@@ -52,6 +56,8 @@ rule model_b_impact:
 
 
 rule model_a_samples:
+    input:
+        deck=DECK,
     output:
         [f"{OUT}/runs/A_sweep/R{{radius}}/T{{temperature}}/v{{velocity}}/s{seed}.json" for seed in SEEDS],
     log:
@@ -100,6 +106,8 @@ def variant_flags(wildcards):
 
 
 rule model_a_variant:
+    input:
+        deck=DECK,
     output:
         record=f"{OUT}/runs/A_variants/{{knob}}/R{{radius}}/v{{velocity}}.json",
     wildcard_constraints:

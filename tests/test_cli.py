@@ -22,6 +22,10 @@ BAD_INPUTS = {
     "unknown model": ["--model", "C", "--velocity", "0.1"],
     "velocity not a number": ["--model", "A", "--velocity", "fast"],
     "unknown wall": ["--model", "A", "--velocity", "0.1", "--wall-form", "hard"],
+    "infinite time step": ["--model", "A", "--velocity", "0.1", "--dt", "inf"],
+    "infinite temperature": ["--model", "B", "--velocity", "0.1", "--temperature", "inf"],
+    "infinite wall decay": ["--model", "A", "--velocity", "0.1", "--wall-decay", "inf"],
+    "vanishing velocity": ["--model", "A", "--velocity", "1e-300"],
 }
 
 
@@ -77,3 +81,8 @@ def test_bad_sweep_input_exits_2_and_writes_nothing(args, tmp_path, monkeypatch,
     assert main(["sweep", "--model", "A", "--velocity", "0.1", *args]) == 2
     assert capsys.readouterr().err.startswith("diskimpact: error:")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_prepare_refuses_an_infinite_wall(tmp_path, capsys):
+    assert main(["prepare", "--wall-decay", "inf", "--dir", str(tmp_path / "out")]) == 2
+    assert not (tmp_path / "out").exists()
