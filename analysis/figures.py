@@ -10,6 +10,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import theory  # noqa: E402
+from .summary import is_plastic, variant_radius  # noqa: E402
 
 STYLE = {"figure.dpi": 110, "font.size": 10, "axes.grid": True, "grid.alpha": 0.3,
          "legend.frameon": False}
@@ -32,7 +33,7 @@ def figure_cor_vs_velocity(rows, png_path):
         label = (f"model A, R = {row['radius']} d0" if row["model"] == "A"
                  else f"model B, {row['modes']} modes")
         curves[label].append((row["impact_velocity"], row["cor"]))
-        if row.get("inverted_triangles"):
+        if is_plastic(row):
             plastic.append((row["impact_velocity"], row["cor"]))
     markers = iter("osD^v")
     with plt.rc_context(STYLE):
@@ -87,7 +88,7 @@ def figure_contact_time(rows, theory_rows, fit, png_path):
     plastic = []
     for row in rows:
         by_radius[row["radius"]].append((row["impact_velocity"], row["contact_time"]))
-        if row.get("inverted_triangles"):
+        if is_plastic(row):
             plastic.append((row["impact_velocity"], row["contact_time"]))
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(5.5, 4))
@@ -202,8 +203,6 @@ def figure_deformed_disk(final_positions, initial_positions, radius, inverted_po
 
 def figure_a_vs_b(rows, png_path):
     """Figure 7: model A's COR against each knob that separates it from model B, per velocity."""
-    from .summary import variant_radius
-
     velocities = sorted({r["impact_velocity"] for r in rows})
     colours = dict(zip(velocities, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
     reference = variant_radius(rows)

@@ -70,9 +70,14 @@ def build_disk(radius, angle=0.0):
     return LatticeDisk(int(radius), positions, np.asarray(bonds, dtype=np.int64).reshape(-1, 2))
 
 
+def bond_lengths(positions, bonds):
+    """|r_i - r_j| of every bond, d0."""
+    return np.linalg.norm(positions[bonds[:, 0]] - positions[bonds[:, 1]], axis=1)
+
+
 def spring_energy(positions, bonds, spring_constant=1.0, rest_length=1.0):
     """Total spring energy sum kappa/2 (|r_i - r_j| - d0)^2, in kappa d0^2."""
-    stretch = np.linalg.norm(positions[bonds[:, 0]] - positions[bonds[:, 1]], axis=1) - rest_length
+    stretch = bond_lengths(positions, bonds) - rest_length
     return 0.5 * spring_constant * float(np.sum(stretch**2))
 
 
@@ -86,12 +91,12 @@ def triangles_from_bonds(bonds, positions):
 
     A simply connected network of V points and E bonds has E - V + 1 of them.
     """
+    pairs = np.asarray(bonds).tolist()
     neighbours = [set() for _ in range(len(positions))]
-    for a, b in np.asarray(bonds).tolist():
+    for a, b in pairs:
         neighbours[a].add(b)
         neighbours[b].add(a)
-    found = sorted({tuple(sorted((a, b, c))) for a, b in np.asarray(bonds).tolist()
-                    for c in neighbours[a] & neighbours[b]})
+    found = sorted({tuple(sorted((a, b, c))) for a, b in pairs for c in neighbours[a] & neighbours[b]})
     tris = np.asarray(found, dtype=np.int64).reshape(-1, 3)
     clockwise = signed_areas(positions, tris) < 0
     tris[clockwise] = tris[clockwise][:, [0, 2, 1]]
@@ -126,7 +131,7 @@ def plastic_measures(disk, final_positions):
     """
     tris = triangles(disk)
     flipped = int(np.sum(signed_areas(final_positions, tris) <= 0))
-    lengths = np.linalg.norm(final_positions[disk.bonds[:, 0]] - final_positions[disk.bonds[:, 1]], axis=1)
+    lengths = bond_lengths(final_positions, disk.bonds)
     return {
         "inverted_triangles": flipped,
         "max_bond_strain": float(np.max(np.abs(lengths - 1.0))),

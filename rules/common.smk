@@ -49,9 +49,6 @@ CONTACT_RECORDS = [
     for r in CONTACT["radii"] for v in CONTACT["velocities"]
 ]
 
-FIGURE_NAMES = ["fig1_cor_vs_velocity", "fig2_force_vs_compression", "fig3_contact_time"]
-FIGURES = [f"{OUT}/figures/{name}.{ext}" for name in FIGURE_NAMES for ext in ("png", "pdf")]
-
 # Finite temperature (figures 4-6): sample s of (T, v) is seed s; a job runs all samples of one (T, v).
 SWEEP = PROFILE["temperature_sweep"]
 SEEDS = list(range(1, SWEEP["samples"] + 1))
@@ -77,9 +74,6 @@ EXAMPLE = SWEEP["deformed_example"]
 DEFORMED_EXAMPLE = model_a_record(SWEEP["model_a_radius"], EXAMPLE["velocity"],
                                   EXAMPLE["temperature"], EXAMPLE["seed"])
 
-FIGURE_NAMES += ["fig4_cor_vs_scaled_velocity", "fig5_critical_velocity", "fig6_deformed_disk"]
-FIGURES = [f"{OUT}/figures/{name}.{ext}" for name in FIGURE_NAMES for ext in ("png", "pdf")]
-
 # Figure 1's models side by side, one knob at a time (T = 0, seed 1).
 AVB = PROFILE["a_vs_b"]
 
@@ -100,5 +94,8 @@ AVB_RECORDS = (
     + [model_b_variant(a, v) for a in AVB["model_b_wall_decays"] for v in AVB["velocities"]]
     + [model_b_record(AVB["model_b_modes"], v) for v in AVB["velocities"]]
 )
-FIGURE_NAMES += ["fig7_a_vs_b"]
+
+FIGURE_NAMES = ["fig1_cor_vs_velocity", "fig2_force_vs_compression", "fig3_contact_time",
+                "fig4_cor_vs_scaled_velocity", "fig5_critical_velocity", "fig6_deformed_disk",
+                "fig7_a_vs_b"]
 FIGURES = [f"{OUT}/figures/{name}.{ext}" for name in FIGURE_NAMES for ext in ("png", "pdf")]
