@@ -3,14 +3,14 @@
     table OUT.csv RECORD.json...            one row per record
     force-series OUT.csv RECORD.json...     force vs compression with Hertz and quasi-static
     theory OUT.csv V...                     contact times of the continuum theories
-    summary OUT.json --cor CSV --contact CSV --force CSV --avb CSV
+    summary OUT.json --cor CSV --contact CSV --force CSV --avb CSV [--compare CURVE CURVE]
     figure1 COR.csv OUT.png                 (and OUT.pdf)
     figure2 FORCE.csv OUT.png
     figure3 CONTACT.csv THEORY.csv OUT.png
     critical SWEEP.csv OUT.csv OUT.json --high V... --low V...
     figure4 SWEEP.csv CRITICAL.csv OUT.png
     figure5 CRITICAL.csv CRITICAL.json OUT.png
-    figure6 RECORD.json OUT.png           (a model A record with its final data file)
+    figure6 RECORD.json OUT.png             (a record with its .npz and .final.data beside it)
     figure7 A_VS_B.csv OUT.png
 """
 
@@ -24,8 +24,8 @@ from .fits import contact_time_fit
 
 
 def _table(args):
-    rows = tables.RecordTable(args.records).run().results["rows"]
-    tables.write_csv(args.out, rows, tables.COLUMNS)
+    results = tables.RecordTable(args.records).run().results
+    tables.write_csv(args.out, results["rows"], results["columns"])
 
 
 def _force_series(args):
@@ -44,7 +44,7 @@ def _theory(args):
 
 def _summary(args):
     result = {
-        "figure1": summary.cor_summary(tables.read_csv(args.cor)),
+        "figure1": summary.cor_summary(tables.read_csv(args.cor), args.compare),
         "figure2": summary.force_summary(tables.read_csv(args.force)),
         "figure3": summary.contact_time_summary(tables.read_csv(args.contact)),
         "a_vs_b": summary.a_vs_b_summary(tables.read_csv(args.avb)),
@@ -71,17 +71,20 @@ def _critical(args):
     rows = tables.read_csv(args.sweep)
     table, replicas = temperature.critical_table(rows, args.high)
     tables.write_csv(args.out, table)
+    names = temperature.models_in(rows)
+    laws = {m: temperature.linear_law(table, replicas, m) for m in names}
     result = {
         "definition": (f"smallest v where the sample-mean COR falls {temperature.critical.MARGIN} "
                        "below the T = 0 curve, interpolated in ln v; 68 % bootstrap interval"),
         "critical_velocity": table,
-        "linear_law_model_A": temperature.linear_law(table, replicas),
-        "exponent_model_A": temperature.exponent(rows, table),
+        **{f"linear_law_model_{m}": law for m, law in laws.items() if law is not None},
+        **{f"exponent_model_{m}": temperature.exponent(rows, table, m) for m, law in laws.items()
+           if law is not None},
         "super_elastic": temperature.super_elastic_census(rows, args.low),
         "tasaki_limit": temperature.TASAKI_LIMIT,
-        "temperature_effect_high_velocity": {
-            model: temperature.temperature_effect(rows, model) for model in ("A", "B")},
-        "plastic_fraction_model_A": temperature.plastic_onset(rows),
+        "temperature_effect_high_velocity": {m: temperature.temperature_effect(rows, m) for m in names},
+        **{f"plastic_fraction_model_{m}": temperature.plastic_onset(rows, m) for m in names
+           if temperature.plastic_onset(rows, m) is not None},
     }
     Path(args.summary).write_text(json.dumps(_finite_or_null(result), indent=2) + "\n")
 
@@ -105,20 +108,27 @@ def _figure4(args):
 
 
 def _figure5(args):
-    fit = json.loads(Path(args.summary).read_text())["linear_law_model_A"]
-    figures.figure_critical_velocity(tables.read_csv(args.critical), fit, args.out)
+    summary_ = json.loads(Path(args.summary).read_text())
+    fits = {key[len("linear_law_model_"):]: value for key, value in summary_.items()
+            if key.startswith("linear_law_model_")}
+    figures.figure_critical_velocity(tables.read_csv(args.critical), fits, args.out)
 
 
 def _figure6(args):
+    from diskimpact import models
+
     from .configuration import inverted_corners, read_final_configuration
 
-    record, final, initial, bonds = read_final_configuration(args.record)
+    record, final, initial, triangles, radius = read_final_configuration(args.record)
     p = record.params
-    title = (f"model A, R = {p['radius']} d0, $v$ = {p['impact_velocity']:g} c, "
-             f"$T/T_0$ = {p['temperature']:g}, seed {p['seed']}: e = {record.cor:.3f}, "
-             f"{record.extra['inverted_triangles']} inverted triangles")
-    figures.figure_deformed_disk(final, initial, p["radius"], inverted_corners(initial, final, bonds),
-                                 title, args.out)
+    spec = models.get(record.model)
+    corners = inverted_corners(final, triangles)
+    flipped = record.details.get("inverted_triangles")
+    title = (f"{spec.legend_label(p)}, $v$ = {p['impact_velocity']:g} c, "
+             f"$T/T_0$ = {p['temperature']:g}, seed {p['seed']}: e = {record.cor:.3f}"
+             + (f", {flipped} inverted triangles" if flipped is not None else ""))
+    figures.figure_deformed_disk(final, initial, radius, corners, title, args.out,
+                                 length_unit=spec.length_unit)
 
 
 def _figure7(args):
@@ -141,6 +151,8 @@ def build_parser():
     p.add_argument("out", type=Path)
     for name in ("--cor", "--contact", "--force", "--avb"):
         p.add_argument(name, type=Path, required=True)
+    p.add_argument("--compare", nargs=2, metavar="CURVE", default=None,
+                   help="the two curves of the figure-1 table whose difference to report, e.g. 'A R20' 'B 1189'")
     p.set_defaults(func=_summary)
     p = commands.add_parser("critical")
     p.add_argument("sweep", type=Path)

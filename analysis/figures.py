@@ -9,6 +9,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from diskimpact import models  # noqa: E402
+
 from . import theory  # noqa: E402
 from .summary import is_plastic, variant_radius  # noqa: E402
 
@@ -30,9 +32,7 @@ def figure_cor_vs_velocity(rows, png_path):
     curves = defaultdict(list)
     plastic = []
     for row in rows:
-        label = (f"model A, R = {row['radius']} d0" if row["model"] == "A"
-                 else f"model B, {row['modes']} modes")
-        curves[label].append((row["impact_velocity"], row["cor"]))
+        curves[row["label"]].append((row["impact_velocity"], row["cor"]))
         if is_plastic(row):
             plastic.append((row["impact_velocity"], row["cor"]))
     markers = iter("osD^v")
@@ -43,7 +43,7 @@ def figure_cor_vs_velocity(rows, png_path):
             ax.plot(v, e, marker=next(markers), ms=4, label=label)
         if plastic:
             ax.plot(*zip(*plastic), "o", ms=10, mfc="none", color="tab:red",
-                    label="model A deformed plastically")
+                    label="deformed plastically")
         ax.set_xscale("log")
         ax.set_xlabel("impact velocity $v/c$")
         ax.set_ylabel("coefficient of restitution $e$")
@@ -53,21 +53,21 @@ def figure_cor_vs_velocity(rows, png_path):
 
 
 def figure_force_vs_compression(rows, png_path):
-    """Figure 2: wall force against compression, one panel per (mode count, impact velocity).
+    """Figure 2: wall force against compression, one panel per (curve, impact velocity).
 
     rows: the force-series table (analysis.series.COLUMNS).
     """
     runs = defaultdict(list)
     for row in rows:
-        runs[(row["modes"], row["impact_velocity"])].append(row)
+        runs[(row["label"], row["impact_velocity"])].append(row)
     keys = sorted(runs, key=lambda key: (key[0], -key[1]))
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(1, len(keys), figsize=(5 * len(keys), 4), squeeze=False)
-        for ax, (modes, velocity) in zip(axes[0], keys):
-            run = runs[(modes, velocity)]
+        for ax, (label, velocity) in zip(axes[0], keys):
+            run = runs[(label, velocity)]
             h = np.array([r["indentation"] for r in run])
             first = run[0]
-            ax.plot(h, [r["force"] for r in run], lw=0.8, label=f"model B, {modes} modes")
+            ax.plot(h, [r["force"] for r in run], lw=0.8, label=label)
             grid = np.linspace(max(h.min(), 0.0), h.max(), 201)[1:]
             ax.plot(grid, theory.hertz_force(grid), "k-", lw=1.5, label="2D Hertz (seed eq.)")
             qs = theory.quasistatic_impact(velocity, first["quasistatic_damping"])
@@ -87,14 +87,14 @@ def figure_contact_time(rows, theory_rows, fit, png_path):
     by_radius = defaultdict(list)
     plastic = []
     for row in rows:
-        by_radius[row["radius"]].append((row["impact_velocity"], row["contact_time"]))
+        by_radius[(row["disk_radius"], row["label"])].append((row["impact_velocity"], row["contact_time"]))
         if is_plastic(row):
             plastic.append((row["impact_velocity"], row["contact_time"]))
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(5.5, 4))
-        for (radius, points), marker in zip(sorted(by_radius.items()), "osD^v<>"):
+        for ((_, label), points), marker in zip(sorted(by_radius.items()), "osD^v<>"):
             v, tau = zip(*sorted(points))
-            ax.plot(v, tau, marker, ms=5, label=f"model A, R = {radius} d0")
+            ax.plot(v, tau, marker, ms=5, label=label)
         if plastic:
             ax.plot(*zip(*plastic), "o", ms=11, mfc="none", color="tab:red",
                     label="plastic (left out of the fit)")
@@ -114,67 +114,81 @@ def figure_contact_time(rows, theory_rows, fit, png_path):
 
 
 def figure_cor_vs_scaled_velocity(rows, critical_rows, png_path):
-    """Figure 4: sample-mean COR against v/v_cr(T), log-log, one curve per T (model A), and
-    model B's COR against v for the same temperatures (it has no v_cr)."""
+    """Figure 4: sample-mean COR, log-log, one panel per model and one curve per T: against
+    v/v_cr(T) where the model has a critical velocity (only those T), else against v (all T,
+    the T = 0 reference included)."""
     v_cr = {(r["model"], r["temperature"]): r["v_cr"] for r in critical_rows}
     groups = defaultdict(lambda: defaultdict(list))
+    labels = {}
     for row in rows:
         groups[(row["model"], row["temperature"])][row["impact_velocity"]].append(row["cor"])
+        labels[row["model"]] = row["label"]
+    names = sorted(labels)
+    scaled = {m: any(np.isfinite(v_cr.get((m, t), np.nan)) for (mm, t) in groups if mm == m) for m in names}
     with plt.rc_context(STYLE):
-        fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(11, 4.2))
+        fig, axes = plt.subplots(1, len(names), figsize=(5.5 * len(names), 4.2), squeeze=False)
+        panels = dict(zip(names, axes[0]))
         for (model, temperature), by_v in sorted(groups.items()):
             v = np.array(sorted(by_v))
             mean = np.array([np.mean(by_v[x]) for x in v])
             error = np.array([np.std(by_v[x], ddof=1) / np.sqrt(len(by_v[x])) if len(by_v[x]) > 1 else 0
                               for x in v])
-            label = f"$T/T_0$ = {temperature:g}"
-            if model == "A" and temperature > 0 and np.isfinite(v_cr.get((model, temperature), np.nan)):
-                ax_a.errorbar(v / v_cr[(model, temperature)], mean, yerr=error, marker="o", ms=3,
-                              capsize=2, lw=0.8, label=label)
-            elif model == "B":
-                ax_b.errorbar(v, mean, yerr=error, marker="o", ms=3, capsize=2, lw=0.8,
-                              label=label if temperature > 0 else "$T = 0$")
-        for ax, empty in ((ax_a, "no critical velocity inside the velocity grid"),
-                          (ax_b, "no model B samples")):
+            label = f"$T/T_0$ = {temperature:g}" if temperature > 0 else "$T = 0$"
+            critical_v = v_cr.get((model, temperature), np.nan)
+            if scaled[model] and temperature > 0 and np.isfinite(critical_v):
+                panels[model].errorbar(v / critical_v, mean, yerr=error, marker="o", ms=3, capsize=2,
+                                       lw=0.8, label=label)
+            elif not scaled[model]:
+                panels[model].errorbar(v, mean, yerr=error, marker="o", ms=3, capsize=2, lw=0.8, label=label)
+        for model, ax in panels.items():
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.set_ylabel("coefficient of restitution $e$ (sample mean)")
             if ax.has_data():
                 ax.legend(fontsize=8)
             else:
-                ax.text(0.5, 0.5, empty, transform=ax.transAxes, ha="center", va="center")
-        ax_a.set_xlabel(r"$v / v_{cr}(T)$")
-        ax_a.set_title("model A: collapse on the critical velocity")
-        ax_b.set_xlabel("impact velocity $v/c$")
-        ax_b.set_title("model B (no critical velocity)")
+                ax.text(0.5, 0.5, "no samples", transform=ax.transAxes, ha="center", va="center")
+            if scaled[model]:
+                ax.set_xlabel(r"$v / v_{cr}(T)$")
+                ax.set_title(f"{labels[model]}: collapse on the critical velocity")
+            else:
+                ax.set_xlabel("impact velocity $v/c$")
+                ax.set_title(f"{labels[model]} (no critical velocity)")
+        fig.tight_layout()
         save(fig, png_path)
 
 
-def figure_critical_velocity(critical_rows, fit, png_path):
-    """Figure 5: v_cr against T/T0 (model A) with the linear fit over its range."""
-    rows = sorted((r for r in critical_rows if r["model"] == "A" and np.isfinite(r["v_cr"])),
-                  key=lambda r: r["temperature"])
-    t = np.array([r["temperature"] for r in rows])
-    v = np.array([r["v_cr"] for r in rows])
-    low = np.array([r["low"] for r in rows])
-    high = np.array([r["high"] for r in rows])
+def figure_critical_velocity(critical_rows, fits, png_path):
+    """Figure 5: v_cr against T/T0 for each model that has one, with its linear fit (fits: {model: fit})."""
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(5.5, 4))
-        ax.errorbar(t, v, yerr=[v - low, high - v], fmt="o", capsize=3, label="model A, bootstrap 68 %")
-        if fit:
-            grid = np.linspace(0, max(t) * 1.05, 50)
-            ax.plot(grid, fit["a"] * grid + fit["b"], "k--",
-                    label=(f"$v_{{cr}}/c$ = {fit['a']:.2f} $T/T_0$ + {fit['b']:.3f}\n"
-                           f"a in [{fit['a_95'][0]:.2f}, {fit['a_95'][1]:.2f}], "
-                           f"b in [{fit['b_95'][0]:.3f}, {fit['b_95'][1]:.3f}] (95 %)"))
-            ax.axvspan(*fit["fit_range"], color="0.9", zorder=0, label="fit range")
+        for model in sorted({r["model"] for r in critical_rows}):
+            rows = sorted((r for r in critical_rows if r["model"] == model and np.isfinite(r["v_cr"])),
+                          key=lambda r: r["temperature"])
+            if not rows:
+                continue
+            t = np.array([r["temperature"] for r in rows])
+            v = np.array([r["v_cr"] for r in rows])
+            low = np.array([r["low"] for r in rows])
+            high = np.array([r["high"] for r in rows])
+            ax.errorbar(t, v, yerr=[v - low, high - v], fmt="o", capsize=3,
+                        label=f"model {model}, bootstrap 68 %")
+            fit = fits.get(model)
+            if fit:
+                grid = np.linspace(0, max(t) * 1.05, 50)
+                ax.plot(grid, fit["a"] * grid + fit["b"], "k--",
+                        label=(f"$v_{{cr}}/c$ = {fit['a']:.2f} $T/T_0$ + {fit['b']:.3f}\n"
+                               f"a in [{fit['a_95'][0]:.2f}, {fit['a_95'][1]:.2f}], "
+                               f"b in [{fit['b_95'][0]:.3f}, {fit['b_95'][1]:.3f}] (95 %)"))
+                ax.axvspan(*fit["fit_range"], color="0.9", zorder=0, label="fit range")
         ax.set_xlabel("temperature $T/T_0$")
         ax.set_ylabel(r"critical velocity $v_{cr}/c$")
         ax.legend(fontsize=8)
         save(fig, png_path)
 
 
-def figure_deformed_disk(final_positions, initial_positions, radius, inverted_points, title, png_path):
+def figure_deformed_disk(final_positions, initial_positions, radius, inverted_points, title, png_path,
+                         length_unit="$d_0$"):
     """Figure 6: the initial circle and the final mass points after a plastic impact.
 
     The final points are where the run ended (the disk has left the wall). The circle of
@@ -194,49 +208,47 @@ def figure_deformed_disk(final_positions, initial_positions, radius, inverted_po
             ax.plot(pts[:, 0], pts[:, 1], "o", ms=3, mfc="none", color="tab:red",
                     label="corners of inverted triangles")
         ax.set_aspect("equal")
-        ax.set_xlabel("$x/d_0$")
-        ax.set_ylabel("$y/d_0$")
+        ax.set_xlabel(f"$x$ ({length_unit})")
+        ax.set_ylabel(f"$y$ ({length_unit})")
         ax.set_title(title, fontsize=8)
         ax.legend(fontsize=8, loc="lower center")
         save(fig, png_path)
 
 
 def figure_a_vs_b(rows, png_path):
-    """Figure 7: model A's COR against each knob that separates it from model B, per velocity."""
+    """Figure 7: the lattice model's COR against each knob that separates it from the continuum
+    model, per velocity. Runs are picked by their tags (series knob and value)."""
     velocities = sorted({r["impact_velocity"] for r in rows})
     colours = dict(zip(velocities, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
     reference = variant_radius(rows)
-    b_dt = min((r["dt"] for r in rows if r["model"] == "B"), default=None)
+    labels = {r["model"]: models.get(r["model"]).label for r in rows}
     with plt.rc_context(STYLE):
         fig, (ax_r, ax_w, ax_t) = plt.subplots(1, 3, figsize=(14, 4))
         for v in velocities:
             colour = colours[v]
             at_v = [r for r in rows if r["impact_velocity"] == v]
-            default_a = [r for r in at_v if r["model"] == "A" and r["wall_decay"] == 100 and not r["lattice_angle"]]
-            default_a.sort(key=lambda r: r["radius"])
-            inverse = np.array([1 / r["radius"] for r in default_a])
-            cors = np.array([r["cor"] for r in default_a])
-            ax_r.plot(inverse, cors, "o", color=colour, label=f"model A, v = {v:g} c")
-            if len(default_a) >= 2:
+            by_radius = sorted((r for r in at_v if r["tag_knob"] == "radius"), key=lambda r: r["disk_radius"])
+            inverse = np.array([1 / r["disk_radius"] for r in by_radius])
+            cors = np.array([r["cor"] for r in by_radius])
+            if len(by_radius):
+                ax_r.plot(inverse, cors, "o", color=colour, label=f"{labels[by_radius[0]['model']]}, v = {v:g} c")
+            if len(by_radius) >= 2:
                 slope, limit = np.polyfit(inverse, cors, 1)
                 grid = np.linspace(0, inverse.max(), 20)
                 ax_r.plot(grid, slope * grid + limit, "--", color=colour, lw=0.8)
-            model_b = [r for r in at_v if r["model"] == "B" and r["wall_decay"] == 500 and r["dt"] != b_dt]
-            for r in model_b:
-                ax_r.plot(0, r["cor"], "*", ms=11, color=colour,
-                          label=f"model B, {r['modes']} modes" if v == velocities[0] else None)
-            walls_a = sorted((r["wall_decay"] * r["radius"], r["cor"]) for r in at_v
-                             if r["model"] == "A" and not r["lattice_angle"] and r["radius"] == reference)
-            if walls_a:
-                ax_w.plot(*zip(*walls_a), "o-", color=colour, label=f"model A, R = {reference}, v = {v:g} c")
-            walls_b = sorted((r["wall_decay"], r["cor"]) for r in at_v if r["model"] == "B" and r["dt"] == b_dt)
-            if walls_b:
-                ax_w.plot(*zip(*walls_b), "*--", ms=10, color=colour, label=f"model B, v = {v:g} c")
-            angles = sorted((r["lattice_angle"] or 0.0, r["cor"]) for r in at_v
-                            if r["model"] == "A" and r["wall_decay"] == 100 and r["radius"] == reference)
+            for r in (r for r in at_v if r["tag_knob"] == "none"):
+                ax_r.plot(0, r["cor"], "*", ms=11, color=colour, label=r["label"] if v == velocities[0] else None)
+            for model in sorted({r["model"] for r in at_v if r["tag_knob"] == "wall_decay"}):
+                walls = sorted((r["wall_decay"] * r["disk_radius"], r["cor"]) for r in at_v
+                               if r["tag_knob"] == "wall_decay" and r["model"] == model)
+                lattice = reference is not None and any(r["model"] == model for r in by_radius)
+                ax_w.plot(*zip(*walls), "o-" if lattice else "*--", ms=6 if lattice else 10, color=colour,
+                          label=(f"{labels[model]}, R = {reference}, v = {v:g} c" if lattice
+                                 else f"{labels[model]}, v = {v:g} c"))
+            angles = sorted((r["lattice_angle"], r["cor"]) for r in at_v if r["tag_knob"] == "lattice_angle")
             if angles:
                 ax_t.plot(*zip(*angles), "o-", color=colour, label=f"v = {v:g} c")
-        ax_r.set_xlabel("1 / R (model A: lattice size; model B at 0)")
+        ax_r.set_xlabel("1 / R (lattice size; the continuum model at 0)")
         ax_r.set_title("lattice size (dashed: linear in 1/R)")
         ax_w.set_xscale("log")
         ax_w.set_xlabel("wall stiffness $a R$")

@@ -2,10 +2,12 @@
 
 import numpy as np
 
+from diskimpact import models
+
 from . import theory
 from .base import RecordAnalysis
 
-COLUMNS = ("model", "modes", "radius", "impact_velocity", "cor", "time", "compression", "indentation",
+COLUMNS = ("model", "curve", "label", "impact_velocity", "cor", "time", "compression", "indentation",
            "force", "hertz_force", "quasistatic_force", "quasistatic_damping")
 
 
@@ -32,19 +34,20 @@ class ForceCompression(RecordAnalysis):
     def _single_record(self, record, path):
         series = np.load(series_path(path, record))
         time, compression, force = series["time"], series["compression"], series["force"]
-        indentation = series["indentation"] if "indentation" in series else compression
+        indentation = series["indentation"]
         touching = force >= 1e-3 * force.max()
         time, compression, force = time[touching], compression[touching], force[touching]
         indentation = indentation[touching]
         velocity = record.params["impact_velocity"]
+        spec = models.get(record.model)
         damping = theory.damping_for_cor(velocity, record.cor) if record.cor < 1 - 1e-9 else 0.0
         quasistatic = theory.quasistatic_impact(velocity, damping)
         hertz = np.where(indentation > 0, theory.hertz_force(np.clip(indentation, 0, 0.6)), 0.0)
         qs_force = np.interp(time - time[0], quasistatic.time, quasistatic.force, right=0.0)
         for k in range(len(time)):
             self.results["rows"].append({
-                "model": record.model, "modes": record.params.get("modes"),
-                "radius": record.params.get("radius"), "impact_velocity": velocity, "cor": record.cor,
+                "model": record.model, "curve": spec.curve_label(record.params),
+                "label": spec.legend_label(record.params), "impact_velocity": velocity, "cor": record.cor,
                 "time": time[k], "compression": compression[k], "indentation": indentation[k],
                 "force": force[k],
                 "hertz_force": hertz[k], "quasistatic_force": qs_force[k], "quasistatic_damping": damping,

@@ -5,6 +5,8 @@ import math
 
 import numpy as np
 
+from diskimpact import models
+
 from .fits import contact_time_fit
 from .theory import gerl_zippelius_contact_time
 
@@ -16,56 +18,79 @@ def is_plastic(row):
     return bool(row.get("inverted_triangles"))
 
 
-def cor_summary(rows):
-    """COR per velocity for each model (A: 'A R<radius>', B: 'B <modes>'), and the differences.
+def cor_summary(rows, compare=None):
+    """COR per velocity for each curve ('A R20', 'B 437': the table's curve column), and the
+    differences: `compare` = (first curve, second curve), and within each model that has
+    several curves, its lowest against its highest resolution.
 
-    The A - B difference at high velocity is given over all velocities and over those where
-    model A stayed elastic (no inverted triangles), since model B cannot deform plastically.
+    The difference at high velocity is given over all velocities and over those where the
+    first curve stayed elastic (no inverted triangles): a continuum cannot deform plastically.
     """
     curves = defaultdict(dict)
-    plastic = set()
+    plastic = defaultdict(set)
+    by_model = defaultdict(dict)
+    can_deform = set()
     for row in rows:
-        label = f"A R{row['radius']}" if row["model"] == "A" else f"B {row['modes']}"
-        curves[label][row["impact_velocity"]] = row["cor"]
+        curves[row["curve"]][row["impact_velocity"]] = row["cor"]
+        by_model[row["model"]][row["curve"]] = _size(row)
+        if row.get("inverted_triangles") is not None:
+            can_deform.add(row["model"])
         if is_plastic(row):
-            plastic.add(row["impact_velocity"])
-    summary = {"cor": {label: dict(sorted(c.items())) for label, c in sorted(curves.items())},
-               "model_a_plastic_at": sorted(plastic)}
-    a_labels = [l for l in curves if l.startswith("A")]
-    b_labels = sorted((l for l in curves if l.startswith("B")), key=lambda l: int(l.split()[1]))
-    if a_labels and b_labels:
-        a, b = curves[a_labels[0]], curves[b_labels[-1]]
+            plastic[row["curve"]].add(row["impact_velocity"])
+    summary = {"cor": {label: dict(sorted(c.items())) for label, c in sorted(curves.items())}}
+    for model in sorted(can_deform):
+        summary[f"model_{model.lower()}_plastic_at"] = sorted(
+            set().union(*(plastic[c] for c in by_model[model])))
+    if compare:
+        first, second = compare
+        a, b = curves[first], curves[second]
         shared = sorted(set(a) & set(b))
         high = [v for v in shared if v >= HIGH_VELOCITY]
-        summary["a_minus_b"] = {v: a[v] - b[v] for v in shared}
-        summary["max_abs_a_minus_b_high_velocity"] = max((abs(a[v] - b[v]) for v in high), default=None)
-        summary["max_abs_a_minus_b_high_velocity_elastic"] = max(
-            (abs(a[v] - b[v]) for v in high if v not in plastic), default=None)
-        summary["a_b_compared"] = [a_labels[0], b_labels[-1]]
-    if len(b_labels) >= 2:
-        low, high_modes = curves[b_labels[0]], curves[b_labels[-1]]
-        shared = sorted(set(low) & set(high_modes))
-        summary["max_abs_mode_count_difference"] = max(abs(low[v] - high_modes[v]) for v in shared)
+        name = f"{first.split()[0].lower()}_minus_{second.split()[0].lower()}"
+        summary[name] = {v: a[v] - b[v] for v in shared}
+        summary[f"max_abs_{name}_high_velocity"] = max((abs(a[v] - b[v]) for v in high), default=None)
+        summary[f"max_abs_{name}_high_velocity_elastic"] = max(
+            (abs(a[v] - b[v]) for v in high if v not in plastic[first]), default=None)
+        summary[f"{first.split()[0].lower()}_{second.split()[0].lower()}_compared"] = [first, second]
+    for model, sizes in sorted(by_model.items()):
+        if len(sizes) >= 2:
+            ordered = sorted(sizes, key=sizes.get)
+            low, high_res = curves[ordered[0]], curves[ordered[-1]]
+            shared = sorted(set(low) & set(high_res))
+            quantity = models.get(model).size_quantity
+            summary[f"max_abs_{quantity}_difference"] = max(abs(low[v] - high_res[v]) for v in shared)
     return summary
+
+
+def _size(row):
+    knob = models.get(row["model"]).size_knob
+    return row.get(knob) or 0 if knob else 0
+
+
+def _radius_key(row):
+    """The disk radius of a row in its model's length unit, as an int where it is one."""
+    radius = row["disk_radius"]
+    return int(radius) if float(radius).is_integer() else radius
 
 
 def contact_time_summary(rows):
     """Fit of tau = alpha (pi R/c) sqrt(ln(4c/v)) over all radii together and per radius.
 
     Plastic runs (inverted triangles) are left out of the fits and listed apart; the law is
-    for an elastic contact. Growth with R is checked in lattice time (in R/c it need not grow).
+    for an elastic contact. Growth with R is checked in the model's own time unit (R/c times
+    R in its length unit; in R/c it need not grow).
     """
     by_radius = defaultdict(list)
-    lattice = defaultdict(dict)
+    own_time = defaultdict(dict)
     plastic = []
     for row in rows:
-        if not is_plastic(row):
-            lattice[row["radius"]][row["impact_velocity"]] = row["contact_time_lattice"]
+        radius = _radius_key(row)
         if is_plastic(row):
-            plastic.append({"radius": row["radius"], "impact_velocity": row["impact_velocity"],
+            plastic.append({"radius": radius, "impact_velocity": row["impact_velocity"],
                             "contact_time": row["contact_time"], "cor": row["cor"]})
             continue
-        by_radius[row["radius"]].append((row["impact_velocity"], row["contact_time"]))
+        own_time[radius][row["impact_velocity"]] = row["contact_time"] * row["disk_radius"]
+        by_radius[radius].append((row["impact_velocity"], row["contact_time"]))
     everything = [pair for pairs in by_radius.values() for pair in pairs]
     v, tau = zip(*everything)
     summary = {"all_radii": contact_time_fit(v, tau), "per_radius": {}, "plastic_runs_left_out": plastic}
@@ -80,9 +105,10 @@ def contact_time_summary(rows):
             "contact_time": dict(zip(v, tau)),
             "increases_as_velocity_falls": bool(np.all(np.diff(tau) < 0)),
         }
-    radii = sorted(lattice)
+    radii = sorted(own_time)
     summary["lattice_time_increases_with_radius"] = all(
-        lattice[r1][v] < lattice[r2][v] for r1, r2 in zip(radii, radii[1:]) for v in lattice[r1] if v in lattice[r2])
+        own_time[r1][v] < own_time[r2][v] for r1, r2 in zip(radii, radii[1:])
+        for v in own_time[r1] if v in own_time[r2])
     return summary
 
 
@@ -90,11 +116,11 @@ def force_summary(rows):
     """At the turning point (largest indentation) of each run: simulated and Hertz force."""
     runs = defaultdict(list)
     for row in rows:
-        runs[(row["modes"], row["impact_velocity"])].append(row)
+        runs[(row["curve"], row["impact_velocity"])].append(row)
     summary = {}
-    for (modes, velocity), run in sorted(runs.items()):
+    for (curve, velocity), run in sorted(runs.items()):
         turn = max(run, key=lambda r: r["indentation"])
-        summary[f"B {modes} v={velocity:g}"] = {
+        summary[f"{curve} v={velocity:g}"] = {
             "cor": turn["cor"],
             "quasistatic_damping": turn["quasistatic_damping"],
             "max_indentation": turn["indentation"],
@@ -108,49 +134,60 @@ def force_summary(rows):
     return summary
 
 
-def a_vs_b_summary(rows, default_wall_a=100.0, default_wall_b=500.0):
-    """Per velocity: model A at each radius (default wall, angle 0), its linear extrapolation
-    in 1/R to R -> infinity, model B at its default wall, and the effect of each other knob."""
-    by_v = defaultdict(lambda: {"radius": {}, "wall_a": {}, "angle": {}, "wall_b": {}})
-    reference = variant_radius(rows, default_wall_a)
+def a_vs_b_series(rows):
+    """{model: {knob: {value: [rows]}}} of the a_vs_b study, from the rows' tags (knob 'none':
+    the model at its paper settings)."""
+    series = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
     for row in rows:
-        v = row["impact_velocity"]
-        if row["model"] == "A":
-            wall, angle = row["wall_decay"], row["lattice_angle"] or 0.0
-            if wall == default_wall_a and angle == 0:
-                by_v[v]["radius"][row["radius"]] = row["cor"]
-            if row["radius"] == reference and angle == 0:
-                by_v[v]["wall_a"][wall * row["radius"]] = row["cor"]
-            if row["radius"] == reference and wall == default_wall_a:
-                by_v[v]["angle"][angle] = row["cor"]
-        elif row["dt"] == min(r["dt"] for r in rows if r["model"] == "B"):
-            by_v[v]["wall_b"][row["wall_decay"]] = row["cor"]
-        if row["model"] == "B" and row["wall_decay"] == default_wall_b:
-            by_v[v].setdefault("b_default", {})[row["dt"]] = row["cor"]
+        series[row["model"]][row["tag_knob"]][row["tag_value"]].append(row)
+    return series
+
+
+def a_vs_b_summary(rows):
+    """Per velocity: the lattice model at each radius, its linear extrapolation in 1/R to
+    R -> infinity, the continuum model at its paper settings, and the effect of each other
+    knob; wall stiffness as a R (a times R in the model's length unit). Runs are picked by
+    their tags (series, knob, value), never by their settings."""
+    by_v = defaultdict(lambda: defaultdict(dict))
+    reference = variant_radius(rows)
+    lattice_model = None
+    continuum = None
+    for row in rows:
+        v, knob, m = row["impact_velocity"], row["tag_knob"], row["model"].lower()
+        if knob == "radius":
+            lattice_model = m
+            by_v[v]["radius"][_radius_key(row)] = row["cor"]
+        elif knob == "wall_decay":
+            by_v[v][f"model_{m}_by_wall_aR"][row["wall_decay"] * row["disk_radius"]] = row["cor"]
+        elif knob == "none":
+            continuum = m
+            by_v[v]["reference"] = row["cor"]
+        else:
+            by_v[v][f"model_{m}_by_{knob}"][row[knob]] = row["cor"]
     summary = {}
     for v, knobs in sorted(by_v.items()):
         radii = sorted(knobs["radius"])
         inverse = 1 / np.array(radii, dtype=float)
         cors = np.array([knobs["radius"][r] for r in radii])
         slope, limit = np.polyfit(inverse, cors, 1) if len(radii) >= 2 else (math.nan, math.nan)
-        b_default = knobs.get("b_default", {})
-        b_value = b_default[max(b_default)] if b_default else math.nan
-        summary[v] = {
-            "model_a_by_radius": dict(sorted(knobs["radius"].items())),
-            "model_a_extrapolated_R_to_infinity": float(limit),
-            "model_b": b_value,
+        b_value = knobs.get("reference", math.nan)
+        entry = {
+            f"model_{lattice_model}_by_radius": dict(sorted(knobs["radius"].items())),
+            f"model_{lattice_model}_extrapolated_R_to_infinity": float(limit),
+            f"model_{continuum}": b_value,
             "gap_at_largest_radius": knobs["radius"][radii[-1]] - b_value if radii else None,
             "gap_extrapolated": float(limit - b_value),
             "variant_radius": reference,
-            "model_a_by_wall_aR": dict(sorted(knobs["wall_a"].items())),
-            "model_a_by_lattice_angle": dict(sorted(knobs["angle"].items())),
-            "model_b_by_wall_aR_short_dt": dict(sorted(knobs["wall_b"].items())),
         }
+        for name, values in sorted(knobs.items()):
+            if name.startswith("model_"):
+                entry[name] = dict(sorted(values.items()))
+        summary[v] = entry
     return summary
 
 
-def variant_radius(rows, default_wall_a=100.0):
-    """The radius at which model A's wall and lattice-angle variants were run (None if none)."""
-    radii = {r["radius"] for r in rows if r["model"] == "A"
-             and (r["wall_decay"] != default_wall_a or (r["lattice_angle"] or 0.0) != 0)}
+def variant_radius(rows):
+    """The radius at which the lattice model's other knobs were varied (None if not one)."""
+    radii = {_radius_key(r) for r in rows if r["tag_knob"] not in ("radius", "none")
+             and models.get(r["model"]).size_knob == "radius"}
     return radii.pop() if len(radii) == 1 else None

@@ -3,34 +3,54 @@
 import csv
 from pathlib import Path
 
+from diskimpact import models
+
 from .base import RecordAnalysis
 
-COLUMNS = ("model", "radius", "modes", "impact_velocity", "temperature", "seed", "dt",
-           "wall_decay", "lattice_angle", "cor",
-           "contact_time", "contact_time_lattice", "max_compression", "max_force",
-           "energy_drift", "energy_drift_max", "steps", "wall_seconds",
-           "inverted_triangles", "max_bond_strain", "shape_residual", "n_points")
-PARAM_COLUMNS = ("radius", "modes", "impact_velocity", "temperature", "seed", "dt", "wall_decay",
-                 "lattice_angle")
-EXTRA_COLUMNS = ("inverted_triangles", "max_bond_strain", "shape_residual")
+SHARED = ("model", "curve", "label", "impact_velocity", "temperature", "seed", "dt", "wall_decay")
+MEASURES = ("cor", "contact_time", "max_compression", "max_force", "energy_drift", "energy_drift_max",
+            "steps", "wall_seconds")
+TAG_PREFIX = "tag_"
 
 
 class RecordTable(RecordAnalysis):
-    """results["rows"]: one dict per record keyed by COLUMNS, sorted by model, T, v, seed."""
+    """results["rows"]: one dict per record, sorted by model, curve, T, v, seed.
+
+    Columns: the shared scene fields, the curve and legend label the model gives, every knob,
+    the shared measures, disk_radius (R in the model's length unit), temperature_points (the
+    mass points T0 refers to), every model's own results, and the tags as tag_<key>.
+    results["columns"]: their union in that order (a knob or result a row lacks is empty).
+    """
 
     def _prepare(self):
         self.results["rows"] = []
 
     def _single_record(self, record, path):
-        row = {name: record.params.get(name) for name in PARAM_COLUMNS}
-        row.update({name: record.extra.get(name) for name in EXTRA_COLUMNS})
-        row["n_points"] = record.params.get("n_points")
-        row.update({name: getattr(record, name) for name in COLUMNS if name not in row})
+        spec = models.get(record.model)
+        row = {"model": record.model, "curve": spec.curve_label(record.params),
+               "label": spec.legend_label(record.params)}
+        row.update({name: record.params[name] for name in SHARED[3:]})
+        row.update({knob.name: record.params.get(knob.name) for knob in spec.knobs})
+        row.update({name: getattr(record, name) for name in MEASURES})
+        row["disk_radius"] = spec.disk_radius(record.params)
+        row["temperature_points"] = record.settings.get("temperature_points")
+        row.update(record.details)
+        row.update({TAG_PREFIX + key: value for key, value in record.tags.items()})
         self.results["rows"].append(row)
 
     def _conclude(self):
-        self.results["rows"].sort(key=lambda r: (r["model"], r["modes"] or 0, r["radius"] or 0,
-                                                 r["temperature"], r["impact_velocity"], r["seed"]))
+        rows = self.results["rows"]
+        rows.sort(key=lambda r: (r["model"], _size(r), r["temperature"], r["impact_velocity"], r["seed"]))
+        columns = list(SHARED)
+        for row in rows:
+            columns += [key for key in row if key not in columns]
+        self.results["columns"] = columns
+
+
+def _size(row):
+    """The value of the row's resolution knob (radius, modes), 0 for a model without one."""
+    knob = models.get(row["model"]).size_knob
+    return row.get(knob) or 0 if knob else 0
 
 
 def write_csv(path, rows, columns=None):
@@ -39,7 +59,7 @@ def write_csv(path, rows, columns=None):
     path.parent.mkdir(parents=True, exist_ok=True)
     columns = columns or (list(rows[0]) if rows else [])
     with path.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=columns)
+        writer = csv.DictWriter(handle, fieldnames=columns, restval="")
         writer.writeheader()
         writer.writerows(rows)
 

@@ -13,12 +13,13 @@ TASAKI_LIMIT = 3.0            # a ratio above this, of "order 1", is reported as
 
 
 def group_samples(rows):
-    """{(model, T): {v: [cor, ...]}} and {(model): {v: cor}} at T = 0 (seed 1)."""
+    """{(model, T): {v: [row, ...]}} of the samples and {model: {v: cor}} of the T = 0
+    references, told apart by their tag_role."""
     samples = defaultdict(lambda: defaultdict(list))
     reference = defaultdict(dict)
     for row in rows:
         key = row["model"]
-        if row["temperature"] == 0:
+        if row["tag_role"] == "reference":
             reference[key][row["impact_velocity"]] = row["cor"]
         else:
             samples[(key, row["temperature"])][row["impact_velocity"]].append(row)
@@ -40,7 +41,12 @@ def critical_table(rows, high_velocities):
     return table, replicas
 
 
-def linear_law(table, replicas, model="A", fit_range=FIT_RANGE):
+def models_in(rows):
+    """The models of a sweep table, in order."""
+    return sorted({row["model"] for row in rows})
+
+
+def linear_law(table, replicas, model, fit_range=FIT_RANGE):
     rows = [r for r in table if r["model"] == model and fit_range[0] <= r["temperature"] <= fit_range[1]
             and math.isfinite(r["v_cr"])]
     if len(rows) < 2:
@@ -51,7 +57,7 @@ def linear_law(table, replicas, model="A", fit_range=FIT_RANGE):
     return fit | {"fit_range": list(fit_range)}
 
 
-def exponent(rows, table, model="A"):
+def exponent(rows, table, model):
     """x in e ~ (v/v_cr)^-x over EXPONENT_RANGE, all temperatures with a v_cr, sample means."""
     v_cr = {r["temperature"]: r["v_cr"] for r in table if r["model"] == model and math.isfinite(r["v_cr"])}
     samples, _ = group_samples(rows)
@@ -74,7 +80,7 @@ def super_elastic_census(rows, low_velocities):
             runs = by_v.get(v, [])
             if not runs:
                 continue
-            ratios = [critical.tasaki_ratio(r["cor"], v, temperature, r["n_points"] or 1459) for r in runs]
+            ratios = [critical.tasaki_ratio(r["cor"], v, temperature, r["temperature_points"]) for r in runs]
             census.append({
                 "model": model, "temperature": temperature, "impact_velocity": v,
                 "samples": len(runs),
@@ -104,10 +110,13 @@ def temperature_effect(rows, model, v_min=0.1):
     return effect
 
 
-def plastic_onset(rows, model="A"):
-    """Per T: fraction of samples with inverted triangles at each velocity."""
+def plastic_onset(rows, model):
+    """Per T: fraction of samples with inverted triangles at each velocity (None for a model
+    whose records have no such measure)."""
     samples, _ = group_samples(rows)
     onset = {}
+    if all(row.get("inverted_triangles") is None for row in rows if row["model"] == model):
+        return None
     for (m, temperature), by_v in sorted(samples.items()):
         if m == model:
             onset[temperature] = {v: sum((r["inverted_triangles"] or 0) > 0 for r in runs) / len(runs)

@@ -2,8 +2,8 @@
 per unit thickness in Y R. With R = c = Y = 1 the density is rho = Y/c^2 = 1 and the disk
 mass per unit thickness is M = rho pi R^2 = pi.
 
-- The 2D Hertz law of the seed (its eq. hertz), h = (F / (pi Y)) [ln(4 pi Y R / (F (1 - sigma^2))) - 1],
-  solved numerically for F given h.
+- The 2D Hertz law of the seed (its eq. hertz), h = (F / (pi Y)) [ln(4 pi Y R / (F (1 - sigma^2))) - 1]:
+  hertz_compression and hertz_force (F given h, by root finding), those of diskimpact.hertz.
 - The 2D quasi-static theory (the seed's eq. 2d-quasi): M h'' = -(pi Y / ln(4R/h)) (h + A h'),
   integrated from first touch to the moment the total force returns to zero.
 - The contact time of Gerl & Zippelius, tau = (pi R / c) sqrt(ln(4 c / v)).
@@ -19,36 +19,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from diskimpact.defaults import POISSON_RATIO
-
-
-def hertz_compression(force, poisson=POISSON_RATIO):
-    """h/R of the 2D Hertz law for a force F/(Y R) > 0."""
-    force = np.asarray(force, dtype=float)
-    return (force / math.pi) * (np.log(4 * math.pi / (force * (1 - poisson**2))) - 1)
-
-
-def _hertz_force_limit(poisson):
-    """The force where h(F) turns over; the law is only meaningful below it."""
-    return 4 * math.pi * math.exp(-2) / (1 - poisson**2)
-
-
-def hertz_force(compression, poisson=POISSON_RATIO):
-    """F/(Y R) of the 2D Hertz law at compression h/R (array or scalar), by root finding.
-
-    Zero for h <= 0. Raises ValueError beyond the largest compression the law describes
-    (h/R = F_max/pi, about 0.61 at sigma = 1/3).
-    """
-    compression = np.atleast_1d(np.asarray(compression, dtype=float))
-    f_max = _hertz_force_limit(poisson)
-    h_max = float(hertz_compression(f_max, poisson))
-    if np.any(compression >= h_max):
-        raise ValueError(f"h/R must stay below {h_max:.3f} for the 2D Hertz law")
-    forces = np.zeros_like(compression)
-    for k, h in enumerate(compression):
-        if h > 0:
-            forces[k] = brentq(lambda f: hertz_compression(f, poisson) - h, 1e-300, f_max,
-                               xtol=1e-300, rtol=1e-13, maxiter=500)
-    return forces if forces.size > 1 else float(forces[0])
+from diskimpact.hertz import hertz_compression, hertz_force  # noqa: F401 (public here too)
 
 
 def quasistatic_force(compression, rate=0.0, damping=0.0):

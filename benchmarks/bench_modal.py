@@ -19,7 +19,7 @@ import time
 for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_name, "1")
 
-import diskimpact.modal as modal  # noqa: E402
+from diskimpact.impact import run_impact  # noqa: E402
 from diskimpact.modal import integrate, modes  # noqa: E402
 from diskimpact.record import git_commit, software_versions  # noqa: E402
 from diskimpact.scene import Scene  # noqa: E402
@@ -56,7 +56,7 @@ def breakdown(scene):
 
     integrate.wall_forces = timed
     try:
-        record = modal.run_impact(scene)
+        record = run_impact(scene)
     finally:
         integrate.wall_forces = original
     return {"wall_seconds": record.wall_seconds, "wall_force_calls": spent["calls"],
@@ -75,14 +75,14 @@ def main():
 
     _, build_seconds, load_seconds = table_cost(args.modes)
     scene = Scene(model="B", impact_velocity=args.velocity, modes=args.modes)
-    runs = [modal.run_impact(scene) for _ in range(args.repeats)]
+    runs = [run_impact(scene) for _ in range(args.repeats)]
     best = min(runs, key=lambda record: record.wall_seconds)
     report = {
         "benchmark": "model B one impact, one core (BLAS threads = 1), mode table cached",
         "impact_velocity": args.velocity,
         "modes": args.modes,
-        "mode_count": best.params["mode_count"],
-        "quadrature_points": best.params["quadrature_points"],
+        "mode_count": best.settings["mode_count"],
+        "quadrature_points": best.settings["quadrature_points"],
         "steps": best.steps,
         "cor": best.cor,
         "energy_drift": best.energy_drift,

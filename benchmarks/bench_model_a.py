@@ -14,7 +14,7 @@ from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from diskimpact.lammps_driver import run_impact  # noqa: E402
+from diskimpact.impact import run_impact  # noqa: E402
 from diskimpact.record import git_commit, software_versions  # noqa: E402
 from diskimpact.scene import Scene  # noqa: E402
 
@@ -24,7 +24,7 @@ TARGET = 30e6  # mass-point steps per second, issue 2
 def measure(velocity, repeats):
     runs = [run_impact(Scene(model="A", impact_velocity=velocity, radius=20)) for _ in range(repeats)]
     best = min(runs, key=lambda record: record.wall_seconds)
-    points = best.params["n_points"]
+    points = best.settings["n_points"]
     return {
         "impact_velocity": velocity,
         "radius": 20,

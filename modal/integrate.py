@@ -1,4 +1,4 @@
-"""Fourth-order symplectic integration of model B.
+"""Fourth-order symplectic integration of model B, as small pure steps and a driver.
 
 Splitting: H = H_free + V, with H_free = p0^2/(2M) + sum (P^2/(2 M_m) + M_m omega^2 Q^2/2)
 (free flight and free vibration, advanced exactly: a rotation per mode) and V the wall
@@ -10,11 +10,22 @@ add no time-step error and no stability limit of their own; all error comes from
 Out of contact V and its derivatives vanish, so the modified Hamiltonian equals H again and
 the energy error after an impact is what the contact left behind.
 
-Three wall-force evaluations per step (the last of a step is the first of the next).
+The pieces: free_flow and kick (the two exact flows), strang_step and composition_step (the
+reference composition), make_step (the same kick and free_flow with adjacent kicks merged and
+the rotations precomputed: three wall-force evaluations a step, the last of a step being the
+first of the next), run_until (the driver), its stop rule contact_over and its observers:
+callables observer(index, state, wall, last), here the observe methods of Every, Sampler,
+EnergyGuard, Extremes and StepBudget (a bound method is cheaper to call than __call__).
+Only make_step's and composition_step's wall_forces argument knows how the rim meets the
+wall: any system with omega, modal_mass and mass and any wall_forces(y0, q, system) ->
+(V, -dV/dy0, -dV/dQ, edge share) runs through the same loop. run_impact_dynamics composes
+them for model B.
 """
 
 from dataclasses import dataclass
+import functools
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -26,34 +37,234 @@ _CBRT2 = 2.0 ** (1.0 / 3.0)
 YOSHIDA4 = (1.0 / (2.0 - _CBRT2), -_CBRT2 / (2.0 - _CBRT2), 1.0 / (2.0 - _CBRT2))
 STRANG = (1.0,)
 SCHEMES = {4: YOSHIDA4, 2: STRANG}
+SERIES = ("time", "y0", "p0", "force", "wall_energy", "energy", "indentation", "rim_gap")
+# State((y0, p0, q, p)) without the NamedTuple's Python-level __new__: a third cheaper, and the
+# loop makes seven a step
+_new_state = functools.partial(tuple.__new__, State)
 
 
-def free_flow(state, tau, system):
-    """Exact flow of H_free over time tau (pure)."""
-    omega_tau = system.omega * tau
-    cos, sin = np.cos(omega_tau), np.sin(omega_tau)
+class FreeRotation(NamedTuple):
+    """The free flow's arrays for one time tau: cos(omega tau), sin/(M_m omega), sin M_m omega."""
+
+    cos: np.ndarray
+    sin_over_stiffness: np.ndarray
+    sin_times_stiffness: np.ndarray
+
+
+def free_rotation(system, tau):
+    """The FreeRotation of every mode over time tau (R/c)."""
     stiffness = system.modal_mass * system.omega
-    q = cos * state.q + sin * state.p / stiffness
-    p = cos * state.p - sin * stiffness * state.q
-    return State(state.y0 + tau * state.p0 / system.mass, state.p0, q, p)
+    phase = system.omega * tau
+    sin = np.sin(phase)
+    return FreeRotation(np.cos(phase), sin / stiffness, sin * stiffness)
 
 
-def kick(state, tau, system):
-    """Exact flow of the wall energy V over time tau (pure): momenta change, positions do not."""
-    _, force_y, force_q, _ = wall_forces(state.y0, state.q, system)
-    return State(state.y0, state.p0 + tau * force_y, state.q, state.p + tau * force_q)
+def free_flow(state, tau, system, rotation=None):
+    """Exact flow of H_free over time tau (pure); rotation: free_rotation(system, tau), if known."""
+    if rotation is None:
+        rotation = free_rotation(system, tau)
+    cos, sin_over_stiffness, sin_times_stiffness = rotation
+    q = cos * state.q  # new arrays, updated in place: one allocation fewer each (the loop's cost)
+    q += sin_over_stiffness * state.p
+    p = cos * state.p
+    p -= sin_times_stiffness * state.q
+    return _new_state((state.y0 + tau * state.p0 * (1.0 / system.mass), state.p0, q, p))
 
 
-def strang_step(state, dt, system):
+def kick(state, tau, wall):
+    """Exact flow of the wall energy V over time tau (pure): momenta change, positions do not.
+
+    wall: wall_forces(y0, q, system) at `state`, (V, -dV/dy0, -dV/dQ, edge share).
+    """
+    _, force_y, force_q, _ = wall
+    p = tau * force_q  # a new array, updated in place
+    p += state.p
+    return _new_state((state.y0, state.p0 + tau * force_y, state.q, p))
+
+
+def wall_at(state, system, wall_forces=wall_forces):
+    """wall_forces(y0, q, system) at `state`: (V, -dV/dy0, -dV/dQ, edge share)."""
+    return wall_forces(state.y0, state.q, system)
+
+
+def strang_step(state, dt, system, wall_forces=wall_forces):
     """kick(dt/2) free(dt) kick(dt/2): symmetric, symplectic, second order."""
-    return kick(free_flow(kick(state, 0.5 * dt, system), dt, system), 0.5 * dt, system)
+    state = kick(state, 0.5 * dt, wall_at(state, system, wall_forces))
+    state = free_flow(state, dt, system)
+    return kick(state, 0.5 * dt, wall_at(state, system, wall_forces))
 
 
-def composition_step(state, dt, system, weights=YOSHIDA4):
+def composition_step(state, dt, system, weights=YOSHIDA4, wall_forces=wall_forces):
     """Strang steps of lengths w_i dt in turn (YOSHIDA4: fourth order)."""
     for weight in weights:
-        state = strang_step(state, weight * dt, system)
+        state = strang_step(state, weight * dt, system, wall_forces)
     return state
+
+
+def stage_lengths(dt, order):
+    """(kick lengths, drift lengths) of one step of the composition scheme of `order`."""
+    weights = SCHEMES[order]
+    kicks = [0.5 * weights[0]] + [0.5 * (a + b) for a, b in zip(weights, weights[1:])] + [0.5 * weights[-1]]
+    return [k * dt for k in kicks], [w * dt for w in weights]
+
+
+def make_step(system, dt, order=4, wall_forces=wall_forces):
+    """composition_step of `order` over dt as step(state, wall) -> (state after dt, its wall).
+
+    wall is wall_forces at `state`; passing it on saves one wall-force evaluation a step.
+    The same kick and free_flow as composition_step, with adjacent half kicks merged and the
+    free rotations computed once: a step agrees with composition_step to round-off.
+    """
+    kick_lengths, drift_lengths = stage_lengths(dt, order)
+    rotations = [free_rotation(system, tau) for tau in drift_lengths]
+    stages = list(zip(kick_lengths, drift_lengths, rotations))
+    last_kick = kick_lengths[-1]
+
+    def step(state, wall):
+        for kick_length, drift_length, rotation in stages:
+            state = free_flow(kick(state, kick_length, wall), drift_length, system, rotation)
+            wall = wall_forces(state.y0, state.q, system)
+        return kick(state, last_kick, wall), wall
+
+    return step
+
+
+def run_until(state, wall, step, until, observers=()):
+    """Apply `step` to (state, wall) until until(index, state, wall) is true; return
+    (steps taken, final state, its wall).
+
+    until is asked after every step. Each of the callables observer(index, state, wall, last)
+    sees the start (index 0, last False) and every step after it; last is True for the one
+    that ended the run. Observers record, or raise to stop a run that has gone wrong.
+    """
+    for observe in observers:
+        observe(0, state, wall, False)
+    index = 0
+    while True:
+        state, wall = step(state, wall)
+        index += 1
+        last = until(index, state, wall)
+        for observe in observers:
+            observe(index, state, wall, last)
+        if last:
+            return index, state, wall
+
+
+def contact_over(stop_energy, return_height=None):
+    """Stop rule for run_until: the centre of mass moves away (p0 > 0), the wall energy is
+    below stop_energy and, if return_height is given, y0 is back up at return_height."""
+
+    def over(index, state, wall):
+        return (state.p0 > 0 and wall[0] <= stop_energy
+                and (return_height is None or state.y0 >= return_height))
+
+    return over
+
+
+def total_energy(state, wall, system):
+    """H = p0^2/(2M) + internal energy of the modes + V (Y R^2); wall: wall_forces at `state`."""
+    return (translational_energy(state.p0, system) + internal_energy(state.q, state.p, system)
+            + wall[0])
+
+
+class Every:
+    """Observer: passes index 0, every `interval`-th step and the last on to `observers`."""
+
+    def __init__(self, interval, observers):
+        self.interval, self.observers = interval, tuple(observers)
+
+    def observe(self, index, state, wall, last):
+        if last or index % self.interval == 0:
+            for observe in self.observers:
+                observe(index, state, wall, last)
+
+
+class Sampler:
+    """Observer: appends measure(index, state, wall), the values of `names`, at each point it
+    sees; `series()` gives them as a dict of float arrays."""
+
+    def __init__(self, names, measure):
+        self.names, self.measure = tuple(names), measure
+        self.samples = {name: [] for name in self.names}
+
+    def observe(self, index, state, wall, last):
+        for name, value in zip(self.names, self.measure(index, state, wall)):
+            self.samples[name].append(value)
+
+    def series(self):
+        return {name: np.asarray(values, dtype=float) for name, values in self.samples.items()}
+
+
+class EnergyGuard:
+    """Observer: raises InstabilityError at a point it sees where the state is not finite or
+    |H - H0| / H0 exceeds `bound` (wrap it in Every to check only some steps).
+
+    drift: (H - H0) / H0 at the last point checked; max_drift: the largest |drift|.
+    dt (R/c) only dates the message; label names the model in it.
+    """
+
+    def __init__(self, system, energy0, bound, dt, label="model B"):
+        self.system, self.energy0, self.bound = system, energy0, bound
+        self.dt, self.label = dt, label
+        self.drift = self.max_drift = 0.0
+
+    def observe(self, index, state, wall, last):
+        self.drift = drift = (total_energy(state, wall, self.system) - self.energy0) / self.energy0
+        if not (math.isfinite(drift) and math.isfinite(state.y0) and math.isfinite(state.p0)):
+            raise InstabilityError(f"{self.label}: non-finite state at {self._when(index)}: "
+                                   f"the run went unstable")
+        if abs(drift) > self.bound:
+            raise InstabilityError(f"{self.label}: energy drift {drift:.3g} at {self._when(index)} "
+                                   f"exceeds the bound {self.bound:g}: the run went unstable")
+        self.max_drift = max(self.max_drift, abs(drift))
+
+    def _when(self, index):
+        return f"t = {index * self.dt:.6g} R/c (step {index})"
+
+
+class Extremes:
+    """Observer: the largest wall force F0, lowest y0 and largest edge share over all steps."""
+
+    def __init__(self):
+        self.max_force, self.min_y0, self.max_edge_share = -math.inf, math.inf, -math.inf
+
+    def observe(self, index, state, wall, last):
+        _, force_y, _, edge_share = wall
+        if force_y > self.max_force:  # the comparisons max() makes, at a third of its cost
+            self.max_force = force_y
+        if state.y0 < self.min_y0:
+            self.min_y0 = state.y0
+        if edge_share > self.max_edge_share:
+            self.max_edge_share = edge_share
+
+
+class StepBudget:
+    """Observer: raises ContactNotOverError once max_steps steps have not ended the run."""
+
+    def __init__(self, max_steps, dt, label="model B"):
+        self.max_steps, self.dt, self.label = max_steps, dt, label
+
+    def observe(self, index, state, wall, last):
+        if index >= self.max_steps and not last:
+            raise ContactNotOverError(f"{self.label}: contact not over after {self.max_steps} "
+                                      f"steps (t = {index * self.dt:.6g} R/c)")
+
+
+def impact_measure(system, dt, guard):
+    """Sampler measure of model B's SERIES: time (R/c), y0, p0, F0, V, (H - H0)/H0,
+    indentation -u_r(R, 0) and lowest rim height (units of hamiltonian.py).
+
+    The drift is the one `guard` (an EnergyGuard that sees each point just before the
+    sampler) checked at the same point: H is computed once a sample.
+    """
+
+    def measure(index, state, wall):
+        energy, force_y, _, _ = wall
+        lowest = float(rim_height(state.y0, state.q, system).min())
+        return (index * dt, state.y0, state.p0, force_y, energy, guard.drift,
+                rim_indentation(state.q, system), lowest)
+
+    return measure
 
 
 @dataclass
@@ -74,97 +285,29 @@ class Trajectory:
     max_drift: float
 
 
-class _Rotations:
-    """cos, sin/(M omega) and sin M omega per distinct substep length (the free flow's arrays)."""
-
-    def __init__(self, system, taus):
-        stiffness = system.modal_mass * system.omega
-        self.table = {}
-        for tau in set(taus):
-            phase = system.omega * tau
-            self.table[tau] = (np.cos(phase), np.sin(phase) / stiffness, np.sin(phase) * stiffness)
-
-
-SERIES = ("time", "y0", "p0", "force", "wall_energy", "energy", "indentation", "rim_gap")
-
-
-class _Recorder:
-    """Samples the series and checks the energy; raises InstabilityError on a blow-up."""
-
-    def __init__(self, system, dt, drift_bound, energy0):
-        self.system, self.dt, self.drift_bound, self.energy0 = system, dt, drift_bound, energy0
-        self.samples = {name: [] for name in SERIES}
-        self.max_drift = 0.0
-
-    def __call__(self, step, y0, p0, q, p, energy_wall, force_y):
-        system = self.system
-        energy = translational_energy(p0, system) + internal_energy(q, p, system) + energy_wall
-        drift = (energy - self.energy0) / self.energy0
-        when = f"t = {step * self.dt:.6g} R/c (step {step})"
-        if not (math.isfinite(drift) and math.isfinite(y0) and math.isfinite(p0)):
-            raise InstabilityError(f"model B: non-finite state at {when}: the run went unstable")
-        if abs(drift) > self.drift_bound:
-            raise InstabilityError(f"model B: energy drift {drift:.3g} at {when} exceeds the bound "
-                                   f"{self.drift_bound:g}: the run went unstable")
-        self.max_drift = max(self.max_drift, abs(drift))
-        values = (step * self.dt, y0, p0, force_y, energy_wall, drift, rim_indentation(q, system),
-                  float(rim_height(y0, q, system).min()))
-        for name, value in zip(SERIES, values):
-            self.samples[name].append(value)
-
-    def series(self):
-        return {name: np.asarray(values, dtype=float) for name, values in self.samples.items()}
-
-
-def stage_lengths(dt, order):
-    """(kick lengths, drift lengths) of one step of the composition scheme of `order`."""
-    weights = SCHEMES[order]
-    kicks = [0.5 * weights[0]] + [0.5 * (a + b) for a, b in zip(weights, weights[1:])] + [0.5 * weights[-1]]
-    return [k * dt for k in kicks], [w * dt for w in weights]
-
-
 def run_impact_dynamics(system, state, dt, stop_energy, sample_every=10, max_steps=10**7,
                         drift_bound=1e-3, order=4, return_height=None):
     """Integrate from `state` until contact is over; return a Trajectory.
 
     Contact is over when the centre of mass moves away (p0 > 0), the wall energy is back
     below stop_energy and, if return_height is given, y0 is back up at return_height (a
-    thermal rim can leave the wall and touch it again while the disk is still slow). Every `sample_every` steps (and at the end) the series get a sample
-    and the energy is checked: a non-finite value or |H - H0| / H0 > drift_bound raises
-    InstabilityError; running past max_steps raises ContactNotOverError.
-    The same steps as composition_step, done in place with the free rotations precomputed.
+    thermal rim can leave the wall and touch it again while the disk is still slow). Every
+    `sample_every` steps (and at the end) the series get a sample and the energy is checked:
+    a non-finite value or |H - H0| / H0 > drift_bound raises InstabilityError; running past
+    max_steps raises ContactNotOverError. The steps are make_step's, driven by run_until.
     """
-    kick_dt, drift_dt = stage_lengths(dt, order)
-    rotations = _Rotations(system, drift_dt).table
-    inverse_mass = 1.0 / system.mass
-    y0, p0 = float(state.y0), float(state.p0)
-    q, p = np.array(state.q, dtype=float), np.array(state.p, dtype=float)
-    energy_wall, force_y, force_q, edge = wall_forces(y0, q, system)
-    energy0 = translational_energy(p0, system) + internal_energy(q, p, system) + energy_wall
-    record = _Recorder(system, dt, drift_bound, energy0)
-    record(0, y0, p0, q, p, energy_wall, force_y)
-    max_force, min_y0, max_edge = force_y, y0, edge
-    step = 0
-    with np.errstate(over="ignore", invalid="ignore"):  # the recorder reports a blow-up
-        while True:
-            if step >= max_steps:
-                raise ContactNotOverError(f"model B: contact not over after {max_steps} steps "
-                                          f"(t = {step * dt:.6g} R/c)")
-            for tau, kdt in zip(drift_dt, kick_dt):
-                p0 += kdt * force_y
-                p += kdt * force_q
-                y0 += tau * p0 * inverse_mass
-                cos, sin_over, sin_times = rotations[tau]
-                q, p = cos * q + sin_over * p, cos * p - sin_times * q
-                energy_wall, force_y, force_q, edge = wall_forces(y0, q, system)
-            p0 += kick_dt[-1] * force_y
-            p += kick_dt[-1] * force_q
-            step += 1
-            max_force, min_y0, max_edge = max(max_force, force_y), min(min_y0, y0), max(max_edge, edge)
-            done = p0 > 0 and energy_wall <= stop_energy and (return_height is None or y0 >= return_height)
-            if done or step % sample_every == 0:
-                record(step, y0, p0, q, p, energy_wall, force_y)
-            if done:
-                break
-    return Trajectory(record.series(), State(y0, p0, q, p), energy0, step, max_force, min_y0,
-                      max_edge, record.max_drift)
+    state = State(float(state.y0), float(state.p0), np.asarray(state.q, dtype=float),
+                  np.asarray(state.p, dtype=float))
+    wall = wall_at(state, system, wall_forces)
+    energy0 = total_energy(state, wall, system)
+    guard = EnergyGuard(system, energy0, drift_bound, dt)
+    sampler = Sampler(SERIES, impact_measure(system, dt, guard))
+    extremes = Extremes()
+    sampled = Every(sample_every, (guard.observe, sampler.observe))
+    observers = (sampled.observe, extremes.observe, StepBudget(max_steps, dt).observe)
+    step = make_step(system, dt, order, wall_forces)
+    with np.errstate(over="ignore", invalid="ignore"):  # the guard reports a blow-up
+        steps, final, _ = run_until(state, wall, step, contact_over(stop_energy, return_height),
+                                    observers)
+    return Trajectory(sampler.series(), final, energy0, steps, extremes.max_force, extremes.min_y0,
+                      extremes.max_edge_share, guard.max_drift)

@@ -25,7 +25,8 @@ The wall integral V0 int_{-pi/2}^{pi/2} exp(-a y(phi)) dphi only picks up the co
 We integrate it with the midpoint rule on a window |phi| <= phi_w: the integrand and all its
 derivatives are negligible at the window's ends, so the rule converges like the trapezoid rule
 for a periodic analytic function (tests/test_modal_rim.py measures it). phi_w comes from an
-estimate of the maximum compression h (`window_half_width`): rim points with
+estimate of the maximum compression h (`quasistatic_compression`, diskimpact.hertz's, where
+the Hertz work equals the kinetic energy) through `window_half_width`: rim points with
 R (1 - cos phi) > 2 h + (thermal roughness) + WINDOW_MARGIN / a are far above the wall.
 The run checks it: the share of the integral in the two end points must stay below
 EDGE_TOLERANCE, else the run is redone on a wider window.
@@ -35,7 +36,8 @@ from dataclasses import dataclass
 import math
 
 import numpy as np
-from scipy.optimize import brentq
+
+from ..hertz import quasistatic_compression  # noqa: F401 (re-exported: the window's estimate)
 
 # Quadrature spacing: the undeformed integrand exp(-a R (1 - cos phi)) has width 1/sqrt(a R)
 # and the rim carries harmonics up to n_max + 1. Measured (1189 modes, v = 0.01 .. 0.2 c): the
@@ -87,43 +89,6 @@ def rim_quadrature(half_width, harmonics, spacing):
     phi = -half_width + weight * (np.arange(count) + 0.5)
     cosines = np.cos(np.outer(phi, np.arange(harmonics)))
     return RimQuadrature(half_width, weight, phi, weight, cosines)
-
-
-def hertz_force(compression, sigma, young=1.0, radius=1.0):
-    """The seed's 2D Hertz law solved for F > 0 at compression h > 0 (F per unit thickness).
-
-    h = (F / (pi Y)) (ln(4 pi Y R / (F (1 - sigma^2))) - 1); the seed's leading minus sign is
-    the sign convention of a force on the disk, we count compressive F and h positive. The
-    right side increases with F up to F = 4 pi Y R / (1 - sigma^2) e^-2, far above any impact here.
-    """
-    scale = 4.0 * math.pi * young * radius / (1.0 - sigma * sigma)
-    top = scale * math.exp(-2.0)
-
-    def excess(force):
-        return force / (math.pi * young) * (math.log(scale / force) - 1.0) - compression
-
-    if compression <= 0:
-        return 0.0
-    if excess(top) < 0:
-        raise ValueError(f"compression {compression} beyond the Hertz law's range")
-    return brentq(excess, 1e-300, top, xtol=1e-300, rtol=1e-14)
-
-
-def quasistatic_compression(impact_velocity, mass, sigma, young=1.0, radius=1.0):
-    """h at which the Hertz work int F dh equals M v^2 / 2 (an estimate of the peak compression)."""
-    energy = 0.5 * mass * impact_velocity**2
-    nodes, weights = np.polynomial.legendre.leggauss(24)
-
-    def work(h):
-        t = 0.5 * h * (nodes + 1.0)
-        return 0.5 * h * sum(w * hertz_force(x, sigma, young, radius) for x, w in zip(t, weights))
-
-    upper = 0.5 * radius
-    while work(upper) < energy and upper < 4 * radius:
-        upper *= 1.5
-    if work(upper) < energy:
-        return upper
-    return brentq(lambda h: work(h) - energy, 1e-12, upper, rtol=1e-8)
 
 
 def window_half_width(compression, roughness, wall_decay, radius=1.0):

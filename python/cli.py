@@ -1,7 +1,8 @@
 """The `diskimpact` command line.
 
+    diskimpact models                            # the registered models, their knobs and units
     diskimpact impact --model A --radius 20 --velocity 0.1 [--temperature T] [--seed S]
-                      [--dt DT] [--out FILE]
+                      [--dt DT] [--tag KEY=VALUE] [--out FILE]
     diskimpact sweep --model A --velocity 0.1 --temperature 0.03 --seeds 1-10 \
                      --out 'runs/v0.1_s{seed}.json'   # several samples in one process
     diskimpact prepare --radius 40 --dir DIR     # data file and wall table for the deck
@@ -15,8 +16,9 @@ import json
 from pathlib import Path
 import sys
 
-from . import defaults
+from . import defaults, models
 from .errors import ContactNotOverError, InstabilityError
+from .impact import run_impact
 from .scene import Scene, SceneError
 
 EXIT_BAD_INPUT = 2
@@ -32,12 +34,13 @@ def build_parser():
     parser = _Parser(prog="diskimpact", description="A 2D elastic disk hits a wall: measure its COR.")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
+    commands.add_parser("models", help="list the registered models with their knobs, defaults and units")
+
     impact = commands.add_parser("impact", help="run one impact and print its JSON record")
     _add_scene_arguments(impact)
     impact.add_argument("--seed", type=int, default=1, help="seed of the internal motion (default 1)")
     impact.add_argument("--out", type=Path, default=None,
                         help="write the record here (FILE.json); series and final state go beside it")
-    impact.add_argument("--verbose", action="store_true", help="show the run's progress on stderr")
 
     sweep = commands.add_parser("sweep", help="run several seeds of one scene in one process")
     _add_scene_arguments(sweep)
@@ -54,21 +57,34 @@ def build_parser():
 
 
 def _add_scene_arguments(parser):
-    parser.add_argument("--model", required=True, help="A (LAMMPS lattice) or B (modal continuum)")
+    parser.add_argument("--model", required=True, help=f"one of {', '.join(models.names())} "
+                                                       "(`diskimpact models` lists them)")
     parser.add_argument("--velocity", type=float, required=True, help="impact velocity v/c (> 0)")
-    parser.add_argument("--radius", type=int, default=defaults.LATTICE_RADIUS,
-                        help="model A disk radius in d0 (default %(default)s: 1459 points)")
-    parser.add_argument("--modes", type=int, default=defaults.MODAL_MODES,
-                        help="model B: 437 or 1189 pick the paper's truncations (n, kR <= 30 or 50); "
-                             "another N takes the N lowest modes (default %(default)s)")
     parser.add_argument("--temperature", type=float, default=0.0, help="T/T0 (default 0)")
     parser.add_argument("--dt", type=float, default=None,
-                        help="time step (default: the paper's, 1.6e-3 sqrt(m/kappa) for A, 5e-3 R/c for B)")
-    parser.add_argument("--wall-form", default="table", help="model A wall: table (default) or lepton")
+                        help="time step in the model's time unit (default: the model's paper value)")
     parser.add_argument("--wall-decay", type=float, default=None,
-                        help="wall decay rate a (default: 100/d0 for A, 500/R for B)")
-    parser.add_argument("--lattice-angle", type=float, default=0.0,
-                        help="model A: turn the lattice by this many degrees (default 0)")
+                        help="wall decay rate a in 1/(model length unit) (default: the paper's)")
+    parser.add_argument("--tag", action="append", default=[], type=_tag, metavar="KEY=VALUE",
+                        help="label kept in the record (the workflow: study, knob, value)")
+    parser.add_argument("--verbose", action="store_true", help="show the run's progress on stderr")
+    knobs = parser.add_argument_group("model knobs (only those of the chosen model are accepted)")
+    for knob in models.all_knobs().values():
+        kind = knob.type
+        knobs.add_argument(knob.option, dest=f"knob_{knob.name}", default=None,
+                           type=(lambda text, kind=kind: _optional(text, kind)) if knob.optional else kind,
+                           help=f"{knob.help} ({knob.unit or 'no unit'})")
+
+
+def _optional(text, kind):
+    return None if text.lower() == "none" else kind(text)
+
+
+def _tag(text):
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"a tag looks like KEY=VALUE, got {text!r}")
+    return key, value
 
 
 def _seed_list(text):
@@ -85,14 +101,18 @@ def _seed_list(text):
 
 
 def _scene(args, seed):
+    knobs = {name[len("knob_"):]: value for name, value in vars(args).items()
+             if name.startswith("knob_") and value is not None}
     return Scene(model=args.model, impact_velocity=args.velocity, temperature=args.temperature,
-                 seed=seed, radius=args.radius, modes=args.modes, dt=args.dt, wall_form=args.wall_form,
-                 wall_decay=args.wall_decay, lattice_angle=args.lattice_angle)
+                 seed=seed, dt=args.dt, wall_decay=args.wall_decay, **knobs)
 
 
 def main(argv=None):
     try:
         args = build_parser().parse_args(argv)
+        if args.command == "models":
+            print(models.describe())
+            return 0
         if args.command == "impact":
             return _impact(args)
         if args.command == "sweep":
@@ -111,10 +131,7 @@ def _impact(args):
     out = args.out
     if out is not None and out.is_dir():
         raise SceneError(f"--out must be a file path, {out} is a folder")
-    prefix = out.with_suffix("") if out is not None else None
-    record = run_impact(scene, prefix, verbose=args.verbose)
-    if out is not None:
-        record.write(out)
+    record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose)
     print(record.to_json())
     return 0
 
@@ -125,30 +142,19 @@ def _sweep(args):
     scenes = [_scene(args, seed) for seed in args.seeds]  # all validated before any run
     for number, scene in enumerate(scenes, 1):
         out = Path(args.out.replace("{seed}", str(scene.seed)))
-        record = run_impact(scene, out.with_suffix(""))
-        record.write(out)
+        record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose)
         print(json.dumps({"seed": scene.seed, "cor": record.cor, "record": str(out)}))
         print(f"[{number}/{len(scenes)}] seed {scene.seed}: COR {record.cor:.6f} "
               f"({record.wall_seconds:.1f} s)", file=sys.stderr)
     return 0
 
 
-def run_impact(scene, out_prefix=None, verbose=False):
-    """Run `scene` with its model; the same call for A and B."""
-    if scene.model == "A":
-        from .lammps_driver import run_impact as run_model_a
-
-        return run_model_a(scene, out_prefix, verbose=verbose)
-    from .modal import run_impact as run_model_b
-
-    return run_model_b(scene, out_prefix)
-
-
 def _prepare(args):
+    from .lammps_driver import MODEL
     from .lammps_files import write_disk_data, write_wall_table
     from .lattice import build_disk
 
-    Scene(model="A", impact_velocity=0.1, radius=args.radius, wall_decay=args.wall_decay,
+    Scene(model=MODEL.name, impact_velocity=0.1, radius=args.radius, wall_decay=args.wall_decay,
           table_points=args.table_points)  # validates the numbers
     args.dir.mkdir(parents=True, exist_ok=True)
     disk = build_disk(args.radius)

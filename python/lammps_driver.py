@@ -1,8 +1,8 @@
 """Model A: run one impact of the lattice disk through the LAMMPS deck lammps_inputs/impact_A.lmp.
 
-The driver writes the data file and the wall table, runs the deck in-process through the
-`lammps` Python module (the same deck a person runs with plain `lmp`), and turns what the
-deck wrote into an ImpactRecord.
+The driver writes the data file and the wall table into a scratch folder, runs the deck
+in-process through the `lammps` Python module (the same deck a person runs with plain
+`lmp`), and turns what the deck wrote into an ImpactResult. MODEL is the registry's entry.
 """
 
 import ctypes
@@ -11,17 +11,19 @@ import importlib.metadata
 from pathlib import Path
 import sys
 import tempfile
-import time
 
 import numpy as np
 
-from . import contact, units
+from . import contact, defaults
+from . import units as units_
 from .errors import ContactNotOverError, InstabilityError
 from .lammps_files import THERMAL_MARGIN, gap_for, write_disk_data, write_wall_table
-from .lattice import build_disk, plastic_measures
-from .record import ImpactRecord, git_commit, require_finite, software_versions
+from .lattice import build_disk, plastic_measures, triangles
+from .models import Knob, Model
+from .record import Configuration, ImpactResult
 
 DECK = Path(__file__).resolve().parents[1] / "lammps_inputs" / "impact_A.lmp"
+WALL_FORMS = ("table", "lepton")
 SERIES_COLUMNS = ("step", "time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift")
 # LAMMPS errors that mean the dynamics failed rather than the input.
 INSTABILITY_MARKERS = ("inside fix wall", "Lost atoms", "Out of range", "halt condition",
@@ -70,41 +72,62 @@ def deck_variables(scene, datafile, tablefile, out_prefix):
     }
 
 
-def run_impact(scene, out_prefix=None, verbose=False):
-    """Run one model A impact; return its ImpactRecord.
+class LatticeModel(Model):
+    """Model A: the triangular spring-network disk, integrated by LAMMPS (velocity Verlet)."""
 
-    out_prefix: where to keep the outputs (<prefix>.npz series and final positions,
-    <prefix>.final.data for MDAnalysis, <prefix>.log); None keeps nothing.
-    verbose: show LAMMPS' thermo output on stderr as the run goes.
-    Raises InstabilityError if the run goes unstable, ContactNotOverError if the disk is
-    still in contact after scene.max_steps.
-    """
-    if scene.model != "A":
-        raise ValueError(f"lammps_driver runs model A, got model {scene.model!r}")
-    started = time.perf_counter()
-    disk = build_disk(scene.radius, scene.lattice_angle)
-    with tempfile.TemporaryDirectory(prefix="diskimpact-A-") as scratch:
-        work = Path(scratch)
-        prefix = Path(out_prefix) if out_prefix is not None else work / "impact"
-        prefix.parent.mkdir(parents=True, exist_ok=True)
-        datafile, tablefile = work / "disk.data", work / "wall.table"
-        write_disk_data(datafile, disk)
-        write_wall_table(tablefile, scene.wall_decay, scene.wall_strength, scene.table_points)
-        log = prefix.with_name(prefix.name + ".log")
-        positions, lammps_version = _run_deck(scene, datafile, tablefile, prefix, log, verbose)
-        result = _read_result(prefix.with_name(prefix.name + ".result.txt"))
-        series = _read_series(prefix.with_name(prefix.name + ".series.txt"))
-        for name in ("result.txt", "series.txt"):
-            prefix.with_name(f"{prefix.name}.{name}").unlink()
-    wall_seconds = time.perf_counter() - started
-    if result["contact_over"] != 1:
-        raise ContactNotOverError(
-            f"model A, v = {scene.impact_velocity} c: contact not over after {scene.max_steps} steps")
-    record = _build_record(scene, disk, result, series, wall_seconds, lammps_version)
-    record.extra = plastic_measures(disk, positions)
-    if out_prefix is not None:
-        record.outputs = _save_series(prefix, series, positions, disk, record)
-    return record
+    name = "A"
+    label = "model A"
+    description = "triangular spring-network disk in LAMMPS (lammps_inputs/impact_A.lmp)"
+    length_unit = "d0"
+    time_unit = "sqrt(m / kappa)"
+    default_dt = defaults.LATTICE_DT
+    default_wall_decay = defaults.LATTICE_WALL_DECAY
+    knobs = (
+        Knob("radius", defaults.LATTICE_RADIUS, "d0", "disk radius (20: 1459 points)", int, minimum=3,
+             maximum=400),
+        Knob("wall_form", "table", "", "fix wall/table or the exact exponential (lepton)", str,
+             choices=WALL_FORMS),
+        Knob("table_points", defaults.WALL_TABLE_POINTS, "points", "linear wall table on [0, 1] d0", int,
+             minimum=10, maximum=10**7),
+        Knob("lattice_angle", 0.0, "degrees", "lattice turned by this angle (0: a bond along the wall)",
+             minimum=-180, maximum=180),
+    )
+    size_knob = "radius"
+    size_quantity = "radius"
+    inputs = (str(DECK.relative_to(DECK.parents[1])),)
+
+    def wall_strength_unit(self):
+        return "kappa d0^2 per mass point"
+
+    def disk_radius(self, params):
+        return float(params["radius"])
+
+    def curve_label(self, params):
+        return f"{self.name} R{params['radius']}"
+
+    def legend_label(self, params):
+        return f"{self.label}, R = {params['radius']} d0"
+
+    def run(self, scene, verbose=False):
+        """Run one impact; raises InstabilityError or ContactNotOverError (no COR then)."""
+        disk = build_disk(scene.radius, scene.lattice_angle)
+        with tempfile.TemporaryDirectory(prefix="diskimpact-A-") as scratch:
+            work = Path(scratch)
+            prefix = work / "impact"
+            datafile, tablefile = work / "disk.data", work / "wall.table"
+            write_disk_data(datafile, disk)
+            write_wall_table(tablefile, scene.wall_decay, scene.wall_strength, scene.table_points)
+            positions, lammps_version = _run_deck(scene, datafile, tablefile, prefix, work / "log.lammps",
+                                                  verbose)
+            result = _read_result(work / "impact.result.txt")
+            series = _read_series(work / "impact.series.txt")
+        if result["contact_over"] != 1:
+            raise ContactNotOverError(
+                f"model A, v = {scene.impact_velocity} c: contact not over after {scene.max_steps} steps")
+        return _impact_result(scene, disk, result, series, positions, lammps_version)
+
+
+MODEL = LatticeModel()
 
 
 def _run_deck(scene, datafile, tablefile, prefix, log, verbose):
@@ -138,17 +161,14 @@ def _read_series(path):
     return {name: data[:, k] for k, name in enumerate(SERIES_COLUMNS)}
 
 
-def _build_record(scene, disk, result, series, wall_seconds, lammps_version):
-    radius = scene.radius
+def _impact_result(scene, disk, result, series, positions, lammps_version):
+    radius = disk.radius
     drift_max = float(np.max(np.abs(series["drift"])))
-    require_finite(cor=result["cor"], drift=result["drift"], drift_max=drift_max)
-    if drift_max > scene.energy_drift_bound:
-        raise InstabilityError(f"model A: energy drift {drift_max:.3g} exceeds {scene.energy_drift_bound:g}")
     lattice_contact = contact.contact_time(series["time"], series["force"])
-    compression = disk.rim_depth - series["ycm"]
-    params = scene.to_dict() | {
-        "wall_strength": scene.wall_strength,
+    height_of_centre = series["ycm"] - series["ymin"]
+    settings = {
         "n_points": disk.n_points,
+        "temperature_points": disk.n_points,
         "n_bonds": int(len(disk.bonds)),
         "rim_depth": disk.rim_depth,
         "gap": result["gap"],
@@ -161,35 +181,30 @@ def _build_record(scene, disk, result, series, wall_seconds, lammps_version):
         "deck": DECK.name,
         "deck_sha256": hashlib.sha256(DECK.read_bytes()).hexdigest(),
     }
-    return ImpactRecord(
-        model="A",
-        params=params,
+    results = {"contact_time_lattice": lattice_contact} | plastic_measures(disk, positions)
+    units = {"rim_depth": "d0", "gap": "d0", "gap_formula": "d0", "contact_time_lattice": "sqrt(m / kappa)",
+             "max_bond_strain": "1", "shape_residual": "d0", "inverted_triangles": "triangles",
+             "contact_force_fraction": "of the peak force"}
+    return ImpactResult(
         cor=result["cor"],
-        contact_time=units.lattice_time_to_reduced(lattice_contact, radius),
-        contact_time_lattice=lattice_contact,
-        max_compression=float(compression.max()) / radius,
-        max_force=units.lattice_force_to_reduced(float(series["force"].max()), radius),
+        contact_time=units_.lattice_time_to_reduced(lattice_contact, radius),
+        max_compression=float((disk.rim_depth - series["ycm"]).max()) / radius,
+        max_force=units_.lattice_force_to_reduced(float(series["force"].max()), radius),
         energy_drift=result["drift"],
         energy_drift_max=drift_max,
         steps=result["steps"],
-        wall_seconds=wall_seconds,
-        versions=software_versions({"lammps": str(lammps_version),
-                                    "lammps_wheel": importlib.metadata.version("lammps")}),
-        commit=git_commit(),
+        series={
+            "time": units_.lattice_time_to_reduced(series["time"], radius),
+            "compression": (disk.rim_depth - series["ycm"]) / radius,
+            "indentation": (disk.rim_depth - height_of_centre) / radius,
+            "rim_gap": series["ymin"] / radius,
+            "force": units_.lattice_force_to_reduced(series["force"], radius),
+            "velocity": series["vcm"] / scene.impact_velocity,
+            "energy": series["drift"],
+        },
+        configuration=Configuration(disk.positions, positions, disk.bonds, triangles(disk), float(radius)),
+        settings=settings,
+        results=results,
+        units=units,
+        versions={"lammps": str(lammps_version), "lammps_wheel": importlib.metadata.version("lammps")},
     )
-
-
-def _save_series(prefix, series, positions, disk, record):
-    radius = disk.radius
-    path = prefix.with_name(prefix.name + ".npz")
-    np.savez_compressed(
-        path,
-        time=units.lattice_time_to_reduced(series["time"], radius),
-        compression=(disk.rim_depth - series["ycm"]) / radius,
-        force=units.lattice_force_to_reduced(series["force"], radius),
-        velocity=series["vcm"] / record.params["impact_velocity"],
-        energy=series["drift"],
-        initial_positions=disk.positions,
-        final_positions=positions,
-    )
-    return {"series": path.name, "final_data": prefix.name + ".final.data", "log": prefix.name + ".log"}

@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 
 from . import defaults
+from .record import write_lammps_data
 
 
 def write_disk_data(path, disk):
@@ -16,30 +17,8 @@ def write_disk_data(path, disk):
     point that leaves it stops the run with "Lost atoms".
     """
     positions = disk.positions + np.array([0.0, disk.rim_depth])
-    half_width = 1.5 * disk.radius + 5.0
-    lines = [
-        f"LAMMPS data file: diskimpact model A disk, R = {disk.radius} d0, {disk.n_points} mass points",
-        "",
-        f"{disk.n_points} atoms",
-        f"{len(disk.bonds)} bonds",
-        "1 atom types",
-        "1 bond types",
-        "",
-        f"{-half_width:.1f} {half_width:.1f} xlo xhi",
-        f"-2.0 {2.0 * disk.radius + 10.0:.1f} ylo yhi",
-        "-0.5 0.5 zlo zhi",
-        "",
-        "Masses",
-        "",
-        "1 1.0",
-        "",
-        "Atoms # bond",
-        "",
-    ]
-    lines += [f"{n + 1} 1 1 {x:.15g} {y:.15g} 0.0" for n, (x, y) in enumerate(positions)]
-    lines += ["", "Bonds", ""]
-    lines += [f"{n + 1} 1 {i + 1} {j + 1}" for n, (i, j) in enumerate(disk.bonds)]
-    Path(path).write_text("\n".join(lines) + "\n")
+    write_lammps_data(path, positions, disk.bonds,
+                      f"diskimpact model A disk, R = {disk.radius} d0, {disk.n_points} mass points", disk.radius)
 
 
 def wall_table_keyword(wall_decay, wall_strength):

@@ -1,40 +1,139 @@
-"""The impact record: one JSON object per impact, the same schema for both models."""
+"""What a run returns (ImpactResult), and the record every model's result becomes (ImpactRecord).
+
+A model's run returns an ImpactResult: the shared measures in reduced units (R, c, Y R), the
+time series with one fixed set of keys, the configuration before and after, and its own
+settings and results with their units. `build_record` turns it into the record, the same
+schema for every model; `write_outputs` writes the record (FILE.json), the series and the
+configuration (FILE.npz) and the final configuration as a LAMMPS data file (FILE.final.data,
+which MDAnalysis and OVITO read), each to a temporary name renamed into place at the end.
+
+Record schema diskimpact.impact/2:
+    model, model_label, params (the scene: everything a rerun needs), param_units, tags (which
+    study, knob and value the workflow ran it for), the shared measures (cor, contact_time,
+    max_compression, max_force, energy_drift, energy_drift_max, steps, wall_seconds) with
+    their units in `units`, specific = {model: {settings, results, units}}, versions, commit,
+    outputs (file names beside the record).
+"""
 
 from dataclasses import asdict, dataclass, field
 import json
 import math
+import os
 from pathlib import Path
 import platform
 import subprocess
 
-from .units import RECORD_UNITS
+import numpy as np
 
-SCHEMA = "diskimpact.impact/1"
-REQUIRED_KEYS = ("model", "params", "cor", "contact_time", "max_compression",
-                 "energy_drift", "steps", "wall_seconds", "versions")
+from . import models
+from .errors import InstabilityError
+
+SCHEMA = "diskimpact.impact/2"
+OLD_SCHEMAS = ("diskimpact.impact/1",)
+
+SHARED_MEASURES = ("cor", "contact_time", "max_compression", "max_force", "energy_drift",
+                   "energy_drift_max")
+RECORD_UNITS = {
+    "cor": "1",
+    "contact_time": "R / c",
+    "max_compression": "R",
+    "max_force": "Y R (per unit thickness)",
+    "energy_drift": "initial total energy",
+    "energy_drift_max": "initial total energy",
+    "steps": "time steps",
+    "wall_seconds": "s",
+    "impact_velocity": "c",
+    "temperature": "T0 = m c^2 / k_B",
+}
+# The time series every model writes, in reduced units (one sample every scene.sample_every steps).
+SERIES_UNITS = {
+    "time": "R / c",
+    "compression": "R (h = R - height of the centre of mass)",
+    "indentation": "R (the disk's own compression at its lowest point)",
+    "rim_gap": "R (height of the lowest point of the disk)",
+    "force": "Y R",
+    "velocity": "impact velocity (v_cm,y / v)",
+    "energy": "initial total energy ((E - E0) / E0)",
+}
+SERIES_KEYS = tuple(SERIES_UNITS)
+CONFIGURATION_KEYS = ("initial_positions", "final_positions", "bonds", "triangles", "disk_radius")
+
+
+@dataclass
+class Configuration:
+    """Points of the disk before and after the impact, in the model's length unit.
+
+    initial, final: (N, 2); bonds (M, 2) and triangles (K, 3): 0-based point indices (empty
+    for a model without a network); radius: the disk radius in the same unit.
+    """
+
+    initial: np.ndarray
+    final: np.ndarray
+    bonds: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), dtype=np.int64))
+    triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), dtype=np.int64))
+    radius: float = 1.0
+
+
+@dataclass
+class ImpactResult:
+    """What a model's run returns; shared measures in the units of RECORD_UNITS.
+
+    series: {SERIES_KEYS: 1D arrays}; settings: what the model derived from the scene (gap,
+    point count, integrator, ...); results: its own measures; units: of settings and results.
+    """
+
+    cor: float
+    contact_time: float
+    max_compression: float
+    max_force: float
+    energy_drift: float
+    energy_drift_max: float
+    steps: int
+    series: dict
+    configuration: Configuration
+    settings: dict = field(default_factory=dict)
+    results: dict = field(default_factory=dict)
+    units: dict = field(default_factory=dict)
+    versions: dict = field(default_factory=dict)
+
+
+class RecordError(ValueError):
+    """A record file that cannot be read or does not hold a valid record; names the file."""
 
 
 @dataclass
 class ImpactRecord:
-    """What one impact measured; units in `units` (see diskimpact.units)."""
+    """One impact, as written to JSON (see the module docstring)."""
 
     model: str
+    model_label: str
     params: dict
+    param_units: dict
+    tags: dict
     cor: float
     contact_time: float
-    contact_time_lattice: float | None
     max_compression: float
     max_force: float
     energy_drift: float
     energy_drift_max: float
     steps: int
     wall_seconds: float
+    specific: dict
     versions: dict
     commit: str | None
     outputs: dict = field(default_factory=dict)
-    extra: dict = field(default_factory=dict)
     units: dict = field(default_factory=lambda: dict(RECORD_UNITS))
     schema: str = SCHEMA
+
+    @property
+    def settings(self):
+        """The model's derived settings (its part of `specific`)."""
+        return self.specific[self.model]["settings"]
+
+    @property
+    def details(self):
+        """The model's own results (its part of `specific`)."""
+        return self.specific[self.model]["results"]
 
     def to_dict(self):
         return asdict(self)
@@ -42,26 +141,192 @@ class ImpactRecord:
     def to_json(self):
         return json.dumps(self.to_dict(), indent=2, sort_keys=True, allow_nan=False)
 
-    def write(self, path):
-        Path(path).write_text(self.to_json() + "\n")
+
+def check_result(scene, result):
+    """Raise InstabilityError if a result holds a non-finite measure or drifted past its bound."""
+    bad = [name for name in SHARED_MEASURES
+           if not isinstance(getattr(result, name), (int, float)) or not math.isfinite(getattr(result, name))]
+    if bad:
+        raise InstabilityError(f"model {scene.model}: non-finite result ({', '.join(bad)}): "
+                               "the run went unstable")
+    if abs(result.energy_drift_max) > scene.energy_drift_bound:
+        raise InstabilityError(f"model {scene.model}: energy drift {result.energy_drift_max:.3g} exceeds "
+                               f"{scene.energy_drift_bound:g}: the run went unstable")
+    missing = [key for key in SERIES_KEYS if key not in result.series]
+    if missing:
+        raise TypeError(f"model {scene.model}: its series lack {', '.join(missing)}")
+
+
+def build_record(scene, result, wall_seconds, tags=None):
+    """The record of `result`, a run of `scene`; tags (str -> str/number) from the workflow."""
+    check_result(scene, result)
+    spec = scene.spec
+    params = scene.to_dict() | {"wall_strength": scene.wall_strength}
+    return ImpactRecord(
+        model=spec.name,
+        model_label=spec.label,
+        params=params,
+        param_units={name: unit for name, (_, unit, _) in _shared_units().items()} | spec.param_units(),
+        tags=dict(tags or {}),
+        cor=float(result.cor),
+        contact_time=float(result.contact_time),
+        max_compression=float(result.max_compression),
+        max_force=float(result.max_force),
+        energy_drift=float(result.energy_drift),
+        energy_drift_max=float(result.energy_drift_max),
+        steps=int(result.steps),
+        wall_seconds=float(wall_seconds),
+        specific={spec.name: {"settings": _plain(result.settings), "results": _plain(result.results),
+                              "units": dict(result.units)}},
+        versions=software_versions(result.versions),
+        commit=git_commit(),
+    )
+
+
+def _shared_units():
+    from .scene import SHARED_FIELDS
+
+    return SHARED_FIELDS
+
+
+def output_paths(record_path):
+    """{role: path} of the files written for a record at `record_path` (FILE.json)."""
+    record_path = Path(record_path)
+    stem = record_path.with_suffix("")
+    return {"record": record_path, "series": stem.with_name(stem.name + ".npz"),
+            "final_data": stem.with_name(stem.name + ".final.data")}
+
+
+def write_outputs(record, result, record_path):
+    """Write the record, its series (.npz) and its final configuration (.final.data).
+
+    Each file goes to a temporary name first and is renamed into place once all are written,
+    so a failed or killed write never leaves a record whose series is missing.
+    """
+    paths = output_paths(record_path)
+    paths["record"].parent.mkdir(parents=True, exist_ok=True)
+    record.outputs = {"series": paths["series"].name, "final_data": paths["final_data"].name}
+    staged = {role: path.with_name(f".{path.name}.{os.getpid()}.tmp") for role, path in paths.items()}
+    try:
+        with staged["series"].open("wb") as handle:
+            np.savez_compressed(handle, **series_arrays(result))
+        write_configuration_data(staged["final_data"], result.configuration, record.model_label)
+        staged["record"].write_text(record.to_json() + "\n")
+        for role in ("series", "final_data", "record"):  # the record last: it vouches for the others
+            staged[role].replace(paths[role])
+    finally:
+        for path in staged.values():
+            path.unlink(missing_ok=True)
+    return paths
+
+
+def series_arrays(result):
+    """The .npz contents: SERIES_KEYS and CONFIGURATION_KEYS, the same for every model."""
+    c = result.configuration
+    arrays = {key: np.asarray(result.series[key], dtype=float) for key in SERIES_KEYS}
+    arrays.update(initial_positions=np.asarray(c.initial, dtype=float),
+                  final_positions=np.asarray(c.final, dtype=float),
+                  bonds=np.asarray(c.bonds, dtype=np.int64).reshape(-1, 2),
+                  triangles=np.asarray(c.triangles, dtype=np.int64).reshape(-1, 3),
+                  disk_radius=np.float64(c.radius))
+    return arrays
+
+
+def write_configuration_data(path, configuration, title, offset=(0.0, 0.0)):
+    """`configuration`'s final points and bonds as a LAMMPS data file (atom_style bond).
+
+    The box leaves room around the disk; ids are 1-based in point order.
+    """
+    positions = np.asarray(configuration.final, dtype=float) + np.asarray(offset)
+    bonds = np.asarray(configuration.bonds, dtype=np.int64).reshape(-1, 2)
+    write_lammps_data(path, positions, bonds, f"diskimpact {title}, {len(positions)} points",
+                      configuration.radius)
+
+
+def write_lammps_data(path, positions, bonds, header, radius):
+    """Points (N, 2) and bonds (M, 2) as a LAMMPS data file, one atom and one bond type."""
+    low = positions.min(axis=0) if len(positions) else np.zeros(2)
+    high = positions.max(axis=0) if len(positions) else np.zeros(2)
+    half_width = max(1.5 * radius + 5.0, float(np.max(np.abs(positions[:, 0]), initial=0.0)) + 1.0)
+    lines = [
+        f"LAMMPS data file: {header}",
+        "",
+        f"{len(positions)} atoms",
+        f"{len(bonds)} bonds",
+        "1 atom types",
+        "1 bond types",
+        "",
+        f"{-half_width:.1f} {half_width:.1f} xlo xhi",
+        f"{min(-2.0, float(low[1]) - 1.0):.1f} {max(2.0 * radius + 10.0, float(high[1]) + 1.0):.1f} ylo yhi",
+        "-0.5 0.5 zlo zhi",
+        "",
+        "Masses",
+        "",
+        "1 1.0",
+        "",
+        "Atoms # bond",
+        "",
+    ]
+    lines += [f"{n + 1} 1 1 {x:.15g} {y:.15g} 0.0" for n, (x, y) in enumerate(positions)]
+    if len(bonds):
+        lines += ["", "Bonds", ""]
+        lines += [f"{n + 1} 1 {i + 1} {j + 1}" for n, (i, j) in enumerate(bonds)]
+    Path(path).write_text("\n".join(lines) + "\n")
+
+
+REQUIRED_KEYS = tuple(f.name for f in ImpactRecord.__dataclass_fields__.values()
+                      if f.name not in ("outputs", "units", "schema"))
 
 
 def load_record(path):
-    """Read a record written by `ImpactRecord.write`."""
-    data = json.loads(Path(path).read_text())
+    """Read and check a record written by `write_outputs`; RecordError names the file."""
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise RecordError(f"{path}: not a readable impact record ({error}); rebuild it") from None
+    if not isinstance(data, dict):
+        raise RecordError(f"{path}: not an impact record (a JSON {type(data).__name__}); rebuild it")
+    schema = data.get("schema")
+    if schema in OLD_SCHEMAS:
+        raise RecordError(f"{path}: record schema {schema} is older than this diskimpact's {SCHEMA}; "
+                          "rebuild it (delete it and rerun `snakemake -j2`, or rerun "
+                          "`diskimpact impact ... --out` with the params it lists)")
+    if schema != SCHEMA:
+        raise RecordError(f"{path}: unknown record schema {schema!r} (expected {SCHEMA})")
     missing = [key for key in REQUIRED_KEYS if key not in data]
     if missing:
-        raise ValueError(f"{path}: not an impact record, missing {', '.join(missing)}")
-    return ImpactRecord(**data)
+        raise RecordError(f"{path}: not an impact record, missing {', '.join(missing)}")
+    try:
+        record = ImpactRecord(**{key: data[key] for key in ImpactRecord.__dataclass_fields__ if key in data})
+    except TypeError as error:
+        raise RecordError(f"{path}: {error}") from None
+    _check_fields(record, path)
+    return record
 
 
-def require_finite(**values):
-    """Raise InstabilityError if any named value is NaN or infinite."""
-    from .errors import InstabilityError
+def _check_fields(record, path):
+    try:
+        models.get(record.model)
+    except models.SceneError as error:
+        raise RecordError(f"{path}: {error}") from None
+    for name in SHARED_MEASURES + ("wall_seconds",):
+        if not models.is_number(getattr(record, name)):
+            raise RecordError(f"{path}: {name} must be a finite number, got {getattr(record, name)!r}")
+    if not (isinstance(record.steps, int) and record.steps >= 1):
+        raise RecordError(f"{path}: steps must be a positive integer, got {record.steps!r}")
+    if not 0 < record.cor < 10:
+        raise RecordError(f"{path}: cor {record.cor!r} is not a coefficient of restitution")
+    for name in ("params", "param_units", "tags", "specific", "versions", "outputs"):
+        if not isinstance(getattr(record, name), dict):
+            raise RecordError(f"{path}: {name} must be an object")
+    if record.model not in record.specific:
+        raise RecordError(f"{path}: specific has no section for model {record.model}")
 
-    bad = [name for name, value in values.items() if value is None or not math.isfinite(value)]
-    if bad:
-        raise InstabilityError(f"non-finite result ({', '.join(bad)}): the run went unstable")
+
+def _plain(values):
+    """JSON-able copy: numpy scalars to Python numbers."""
+    return {key: (value.item() if isinstance(value, np.generic) else value) for key, value in values.items()}
 
 
 def software_versions(extra=None):

@@ -1,87 +1,100 @@
-"""What to simulate: one impact of one disk on the wall, as a frozen dataclass."""
+"""What to simulate: one impact of one disk on the wall.
 
-from dataclasses import asdict, dataclass, replace
+A scene has the fields every model shares (below) and the knobs of its model (radius for
+model A, modes for model B, ...; `diskimpact models` lists them), read as attributes:
+``Scene(model="A", impact_velocity=0.1, radius=6).radius``. Knob defaults, the time step
+and the wall come from the model in the registry (diskimpact.models).
+"""
+
 import math
 
-from . import defaults
+from . import defaults, models
+from .models import SceneError, is_number
 
+__all__ = ["Scene", "SceneError", "MIN_VELOCITY"]
 
-class SceneError(ValueError):
-    """A scene that cannot be simulated; the message names the bad field."""
-
-
-MODELS = ("A", "B")
-WALL_FORMS = ("table", "lepton")
-MIN_RADIUS = 3
 MIN_VELOCITY = 1e-6
-MODEL_A_ONLY = ("radius", "wall_form", "table_points", "lattice_angle")
-MODEL_B_ONLY = ("modes",)
+
+SHARED_FIELDS = {
+    # name: (default, unit, meaning)
+    "impact_velocity": (None, "c", "speed towards the wall at y = 0, > 0"),
+    "temperature": (0.0, "T0 = m c^2 / k_B", "temperature of the initial internal motion"),
+    "seed": (1, "1", "seed of the initial internal motion"),
+    "dt": (None, "model time unit", "time step; None takes the model's paper value"),
+    "wall_decay": (None, "1 / model length unit", "wall decay rate a; None takes the paper value"),
+    "wall_strength_ratio": (defaults.WALL_STRENGTH_RATIO, "1", "V0 / a (paper: 1/2)"),
+    "gap_tolerance": (defaults.GAP_TOLERANCE, "1", "wall energy at the start and at the end of "
+                      "contact, as a fraction of the kinetic energy"),
+    "energy_drift_bound": (defaults.ENERGY_DRIFT_BOUND, "initial total energy",
+                           "a run whose |E - E0| / E0 exceeds this stops with an error"),
+    "sample_every": (20, "steps", "steps between samples of the time series"),
+    "max_steps": (20_000_000, "steps", "give up (with an error) if contact has not ended by then"),
+}
 
 
-@dataclass(frozen=True)
 class Scene:
-    """One normal impact.
+    """One normal impact; immutable. Unknown fields and knobs of another model are refused."""
 
-    model            "A" (LAMMPS lattice disk) or "B" (modal continuum disk)
-    impact_velocity  v/c, > 0; the disk moves towards the wall at y = 0
-    temperature      T/T0 of the initial internal motion, >= 0
-    seed             random seed for the initial internal motion
-    radius           model A disk radius, d0 (integer, >= 3)
-    modes            model B: 437 or 1189 select the paper's (n, kR <= 30) and (n, kR <= 50)
-                     boxes (424 and 1166 modes here, see diskimpact.modal.modes); any other
-                     N takes the N lowest-frequency symmetric modes
-    dt               time step; None takes the model's paper value
-    wall_decay       a (1/d0 for A, 1/R for B); None takes the paper value
-    wall_strength_ratio  V0 / a (paper: 1/2)
-    wall_form        model A: "table" (fix wall/table) or "lepton" (exact exponential)
-    table_points     model A: points of the linear wall table on [0, 1] d0
-    lattice_angle    model A: lattice turned by this many degrees (0: a bond along the wall)
-    gap_tolerance    start where the wall energy is this fraction of the kinetic energy:
-                     per mass point (A, against m v^2/2) or of the whole disk (B, M v^2/2);
-                     contact is over once it is back below that level
-    energy_drift_bound  a run whose |E - E0|/E0 exceeds this stops with an error
-    sample_every     steps between samples of the time series
-    max_steps        give up (with an error) if contact has not ended by then
-    """
+    __slots__ = ("model", "knobs", *SHARED_FIELDS)
 
-    model: str
-    impact_velocity: float
-    temperature: float = 0.0
-    seed: int = 1
-    radius: int = defaults.LATTICE_RADIUS
-    modes: int = defaults.MODAL_MODES
-    dt: float | None = None
-    wall_decay: float | None = None
-    wall_strength_ratio: float = defaults.WALL_STRENGTH_RATIO
-    wall_form: str = "table"
-    table_points: int = defaults.WALL_TABLE_POINTS
-    lattice_angle: float = 0.0
-    gap_tolerance: float = defaults.GAP_TOLERANCE
-    energy_drift_bound: float = defaults.ENERGY_DRIFT_BOUND
-    sample_every: int = 20
-    max_steps: int = 20_000_000
+    def __init__(self, model, impact_velocity, **fields):
+        spec = models.get(model)
+        values = {name: default for name, (default, _, _) in SHARED_FIELDS.items()}
+        values["impact_velocity"] = impact_velocity
+        knobs = {knob.name: knob.default for knob in spec.knobs}
+        for name, value in fields.items():
+            if name in values:
+                values[name] = value
+            elif name in knobs:
+                knobs[name] = value
+            else:
+                allowed = ", ".join(k.name for k in spec.knobs) or "none"
+                raise SceneError(f"model {spec.name} has no setting {name!r} (its knobs: {allowed})")
+        if values["dt"] is None:
+            values["dt"] = spec.default_dt
+        if values["wall_decay"] is None:
+            values["wall_decay"] = spec.default_wall_decay
+        object.__setattr__(self, "model", spec.name)
+        object.__setattr__(self, "knobs", {k.name: k.check(knobs[k.name], spec.name) for k in spec.knobs})
+        for name, value in values.items():
+            object.__setattr__(self, name, value)
+        _validate_shared(self)
+        spec.validate(self)
 
-    def __post_init__(self):
-        validate(self)
-        if self.dt is None:
-            dt = defaults.LATTICE_DT if self.model == "A" else defaults.MODAL_DT
-            object.__setattr__(self, "dt", dt)
-        if self.wall_decay is None:
-            decay = defaults.LATTICE_WALL_DECAY if self.model == "A" else defaults.MODAL_WALL_DECAY
-            object.__setattr__(self, "wall_decay", decay)
+    def __getattr__(self, name):
+        knobs = object.__getattribute__(self, "knobs")
+        if name in knobs:
+            return knobs[name]
+        raise AttributeError(f"model {self.model} scene has no field or knob {name!r}")
+
+    def __setattr__(self, name, value):
+        raise AttributeError("a Scene is immutable; use scene.with_(...)")
+
+    def __eq__(self, other):
+        return isinstance(other, Scene) and self.to_dict() == other.to_dict()
+
+    def __hash__(self):
+        return hash(tuple(sorted(self.to_dict().items())))
+
+    def __repr__(self):
+        return "Scene(" + ", ".join(f"{k}={v!r}" for k, v in self.to_dict().items()) + ")"
+
+    @property
+    def spec(self):
+        """The registered model that runs this scene."""
+        return models.get(self.model)
 
     @property
     def wall_strength(self):
-        """V0, energy per mass point (A) or per unit rim angle (B)."""
+        """V0 = wall_strength_ratio * a, in the model's energy unit per wall point."""
         return self.wall_strength_ratio * self.wall_decay
 
     def with_(self, **changes):
-        return replace(self, **changes)
+        return Scene(**(self.to_dict() | changes))
 
     def to_dict(self):
-        """The fields that matter for this scene's model (a rerun needs exactly these)."""
-        skip = MODEL_B_ONLY if self.model == "A" else MODEL_A_ONLY
-        return {key: value for key, value in asdict(self).items() if key not in skip}
+        """Everything a rerun needs: the model, the shared fields and the model's knobs."""
+        return {"model": self.model, **{name: getattr(self, name) for name in SHARED_FIELDS}, **self.knobs}
 
 
 def _require(condition, message):
@@ -89,46 +102,28 @@ def _require(condition, message):
         raise SceneError(message)
 
 
-def validate(scene):
-    """Raise SceneError naming the first bad field of `scene`."""
-    _require(scene.model in MODELS, f"model must be one of {', '.join(MODELS)}, got {scene.model!r}")
-    _require(_is_number(scene.impact_velocity) and scene.impact_velocity > 0,
-             f"impact_velocity must be > 0 (units of c), got {scene.impact_velocity!r}")
-    _require(scene.impact_velocity >= MIN_VELOCITY,
-             f"impact_velocity must be >= {MIN_VELOCITY:g} c (slower contacts are all wall), "
-             f"got {scene.impact_velocity!r}")
-    _require(scene.impact_velocity < 1,
-             f"impact_velocity must be below the sound speed c, got {scene.impact_velocity!r}")
-    _require(_is_number(scene.temperature) and scene.temperature >= 0,
+def _validate_shared(scene):
+    """Raise SceneError naming the first bad shared field of `scene`."""
+    v = scene.impact_velocity
+    _require(is_number(v) and v > 0, f"impact_velocity must be a finite number > 0 (units of c), got {v!r}")
+    _require(v >= MIN_VELOCITY, f"impact_velocity must be >= {MIN_VELOCITY:g} c "
+                                f"(slower contacts are all wall), got {v!r}")
+    _require(v < 1, f"impact_velocity must be below the sound speed c, got {v!r}")
+    _require(is_number(scene.temperature) and scene.temperature >= 0,
              f"temperature must be a finite number >= 0 (units of T0), got {scene.temperature!r}")
-    _require(isinstance(scene.seed, int) and 0 < scene.seed < 2**31,
+    _require(isinstance(scene.seed, int) and not isinstance(scene.seed, bool) and 0 < scene.seed < 2**31,
              f"seed must be an integer in 1 .. 2^31-1, got {scene.seed!r}")
-    _require(isinstance(scene.radius, int) and scene.radius >= MIN_RADIUS,
-             f"radius must be an integer >= {MIN_RADIUS} (d0), got {scene.radius!r}")
-    _require(isinstance(scene.modes, int) and scene.modes >= 1,
-             f"modes must be a positive integer, got {scene.modes!r}")
-    _require(scene.dt is None or (_is_number(scene.dt) and scene.dt > 0),
-             f"dt must be a finite number > 0, got {scene.dt!r}")
-    _require(scene.wall_decay is None or (_is_number(scene.wall_decay) and scene.wall_decay > 0),
+    _require(is_number(scene.dt) and scene.dt > 0, f"dt must be a finite number > 0, got {scene.dt!r}")
+    _require(is_number(scene.wall_decay) and scene.wall_decay > 0,
              f"wall_decay must be a finite number > 0, got {scene.wall_decay!r}")
-    _require(_is_number(scene.wall_strength_ratio) and scene.wall_strength_ratio > 0,
-             f"wall_strength_ratio must be > 0, got {scene.wall_strength_ratio!r}")
-    _require(scene.wall_form in WALL_FORMS,
-             f"wall_form must be one of {', '.join(WALL_FORMS)}, got {scene.wall_form!r}")
-    _require(isinstance(scene.table_points, int) and scene.table_points >= 10,
-             f"table_points must be an integer >= 10, got {scene.table_points!r}")
-    _require(_is_number(scene.lattice_angle) and -180 <= scene.lattice_angle <= 180,
-             f"lattice_angle must be in [-180, 180] degrees, got {scene.lattice_angle!r}")
-    _require(_is_number(scene.gap_tolerance) and 0 < scene.gap_tolerance < 1,
+    _require(is_number(scene.wall_strength_ratio) and scene.wall_strength_ratio > 0,
+             f"wall_strength_ratio must be a finite number > 0, got {scene.wall_strength_ratio!r}")
+    _require(is_number(scene.gap_tolerance) and 0 < scene.gap_tolerance < 1,
              f"gap_tolerance must be in (0, 1), got {scene.gap_tolerance!r}")
-    _require(_is_number(scene.energy_drift_bound) and scene.energy_drift_bound > 0,
-             f"energy_drift_bound must be > 0, got {scene.energy_drift_bound!r}")
-    _require(isinstance(scene.sample_every, int) and scene.sample_every >= 1,
-             f"sample_every must be a positive integer, got {scene.sample_every!r}")
-    _require(isinstance(scene.max_steps, int) and scene.max_steps >= 1,
-             f"max_steps must be a positive integer, got {scene.max_steps!r}")
-
-
-def _is_number(value):
-    """A finite int or float (not a bool, NaN or infinity)."""
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+    _require(is_number(scene.energy_drift_bound) and scene.energy_drift_bound > 0,
+             f"energy_drift_bound must be a finite number > 0, got {scene.energy_drift_bound!r}")
+    for name in ("sample_every", "max_steps"):
+        value = getattr(scene, name)
+        _require(isinstance(value, int) and not isinstance(value, bool) and value >= 1,
+                 f"{name} must be a positive integer, got {value!r}")
+    _require(math.isfinite(scene.wall_strength), "wall_strength_ratio * wall_decay must be finite")

@@ -24,21 +24,6 @@ LATTICE_SOUND_SPEED = math.sqrt(LATTICE_YOUNG / LATTICE_DENSITY)
 # LAMMPS bond_style harmonic is E = K (r - r0)^2, so K = kappa / 2.
 LAMMPS_BOND_K = 0.5
 
-RECORD_UNITS = {
-    "impact_velocity": "c",
-    "temperature": "T0 = m c^2 / k_B",
-    "cor": "1",
-    "contact_time": "R / c",
-    "contact_time_lattice": "sqrt(m / kappa)",
-    "max_compression": "R",
-    "max_force": "Y R (per unit thickness)",
-    "energy_drift": "initial total energy",
-    "energy_drift_max": "initial total energy",
-    "wall_seconds": "s",
-    "dt": "sqrt(m / kappa) for model A, R / c for model B",
-}
-
-
 def lattice_time_to_reduced(time, radius):
     """Lattice time (sqrt(m/kappa)) to t c / R for a disk of `radius` d0."""
     return time * LATTICE_SOUND_SPEED / radius

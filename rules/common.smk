@@ -1,5 +1,8 @@
-# Profile resolution and the path of every record; no physics here.
+# The scene sheet and the path of every file; no physics here.
 import sys
+
+from diskimpact import models
+from diskimpact.sheet import build_sheet
 
 if config["profile"] not in config["profiles"]:
     raise ValueError(f"config: profile {config['profile']!r} is not one of {sorted(config['profiles'])}")
@@ -9,91 +12,48 @@ OUT = config.get("results") or PROFILE["results"]
 # Every job calls the package through the Python that runs Snakemake, so nothing depends on PATH.
 PYTHON = sys.executable
 DISKIMPACT = f"{PYTHON} -m diskimpact.cli"
-# An edited deck reruns the model A impacts; an edited package does not (use -R RULE then).
-DECK = "lammps_inputs/impact_A.lmp"
 ANALYSIS = f"{PYTHON} -m diskimpact.analysis"
 # One run per core: numerical libraries must not start threads of their own.
 shell.prefix("export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1; ")
 
+# One row per impact or per sample group, every scene checked against the model registry.
+SHEET = build_sheet(PROFILE)
+SEEDS = list(range(1, PROFILE["temperature_sweep"]["samples"] + 1))
+
+# Each path pattern, once. An impact writes its record, its series and its final configuration.
+RUN = f"{OUT}/runs/{{study}}/{{name}}"
+SAMPLE = f"{OUT}/runs/{{study}}/{{name}}/s{{seed}}"
+IMPACT_FILES = {"record": ".json", "series": ".npz", "final": ".final.data"}
+
 wildcard_constraints:
-    velocity=r"[0-9.e+-]+",
-    temperature=r"[0-9.e+-]+",
-    radius=r"\d+",
-    modes=r"\d+",
-    seed=r"\d+",
+    study=r"[a-z_]+",
+    name=r"[A-Za-z0-9_.+-]+",
 
 
-def fmt(number):
-    """How a number appears in a path: 0.1 -> '0.1', 1e-05 -> '1e-05' (15 significant digits)."""
-    return f"{number:.15g}"
+def records(rows):
+    """Record paths of sheet rows (a group: one record per seed)."""
+    paths = []
+    for row in rows:
+        if row.seeds is None:
+            paths.append(RUN.format(study=row.study, name=row.name) + ".json")
+        else:
+            paths += [SAMPLE.format(study=row.study, name=row.name, seed=s) + ".json" for s in row.seeds]
+    return paths
 
 
-def model_a_record(radius, velocity, temperature=0, seed=1):
-    return f"{OUT}/runs/A/R{radius}/T{fmt(temperature)}/v{fmt(velocity)}_s{seed}.json"
+def study_records(study, **tags):
+    return records(SHEET.select(study, **tags))
 
 
-def model_b_record(modes, velocity, temperature=0, seed=1):
-    return f"{OUT}/runs/B/N{modes}/T{fmt(temperature)}/v{fmt(velocity)}_s{seed}.json"
+def model_inputs(wildcards):
+    """Files whose edit reruns a row's impacts (model A: its deck)."""
+    return list(models.get(SHEET.get(wildcards.study, wildcards.name).model).inputs)
 
 
 COR = PROFILE["cor_vs_velocity"]
-FORCE = PROFILE["force_vs_compression"]
-CONTACT = PROFILE["contact_time"]
-
-COR_RECORDS = [model_a_record(COR["model_a_radius"], v) for v in COR["velocities"]] + [
-    model_b_record(n, v) for n in COR["model_b_modes"] for v in COR["velocities"]
-]
-FORCE_RECORDS = [model_b_record(FORCE["model_b_modes"], v) for v in FORCE["velocities"]]
-CONTACT_RECORDS = [
-    f"{OUT}/runs/A_dt{fmt(CONTACT['dt'])}/R{r}/T0/v{fmt(v)}_s1.json"
-    for r in CONTACT["radii"] for v in CONTACT["velocities"]
-]
-
-# Finite temperature (figures 4-6): sample s of (T, v) is seed s; a job runs all samples of one (T, v).
 SWEEP = PROFILE["temperature_sweep"]
-SEEDS = list(range(1, SWEEP["samples"] + 1))
-SWEEP_VELOCITIES = sorted(set(SWEEP["velocities"]) | set(SWEEP["low_velocities"]))
-
-
-def sweep_records(model, size, temperature, velocity):
-    folder = f"{OUT}/runs/{model}_sweep/{'R' if model == 'A' else 'N'}{size}/T{fmt(temperature)}/v{fmt(velocity)}"
-    return [f"{folder}/s{seed}.json" for seed in SEEDS]
-
-
-SWEEP_RECORDS = [
-    path
-    for model, size in (("A", SWEEP["model_a_radius"]), ("B", SWEEP["model_b_modes"]))
-    for t in SWEEP["temperatures"]
-    for v in SWEEP_VELOCITIES
-    for path in sweep_records(model, size, t, v)
-]
-SWEEP_REFERENCE = [model_a_record(SWEEP["model_a_radius"], v) for v in SWEEP_VELOCITIES] + [
-    model_b_record(SWEEP["model_b_modes"], v) for v in SWEEP_VELOCITIES
-]
-EXAMPLE = SWEEP["deformed_example"]
-DEFORMED_EXAMPLE = model_a_record(SWEEP["model_a_radius"], EXAMPLE["velocity"],
-                                  EXAMPLE["temperature"], EXAMPLE["seed"])
-
-# Figure 1's models side by side, one knob at a time (T = 0, seed 1).
-AVB = PROFILE["a_vs_b"]
-
-
-def model_a_variant(knob, value, velocity):
-    return f"{OUT}/runs/A_variants/{knob}{fmt(value)}/R{COR['model_a_radius']}/v{fmt(velocity)}.json"
-
-
-def model_b_variant(wall_decay, velocity):
-    return f"{OUT}/runs/B_variants/a{fmt(wall_decay)}/N{AVB['model_b_modes']}/v{fmt(velocity)}.json"
-
-
-AVB_RECORDS = (
-    [model_a_record(r, v) for r in sorted(set(AVB["model_a_radii"]) | {COR["model_a_radius"]})
-     for v in AVB["velocities"]]
-    + [model_a_variant("a", a, v) for a in AVB["model_a_wall_decays"] for v in AVB["velocities"]]
-    + [model_a_variant("rot", t, v) for t in AVB["model_a_lattice_angles"] for v in AVB["velocities"]]
-    + [model_b_variant(a, v) for a in AVB["model_b_wall_decays"] for v in AVB["velocities"]]
-    + [model_b_record(AVB["model_b_modes"], v) for v in AVB["velocities"]]
-)
+# The curves whose difference the figure-1 summary reports: the first entry minus the last.
+COMPARED = [models.get(e["model"]).curve_label(e) for e in (COR["models"][0], COR["models"][-1])]
 
 FIGURE_NAMES = ["fig1_cor_vs_velocity", "fig2_force_vs_compression", "fig3_contact_time",
                 "fig4_cor_vs_scaled_velocity", "fig5_critical_velocity", "fig6_deformed_disk",

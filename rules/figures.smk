@@ -7,8 +7,10 @@ rule figure_cor_vs_velocity:
     output:
         png=report(f"{OUT}/figures/fig1_cor_vs_velocity.png", caption="../report/fig1.rst", category="Figures"),
         pdf=f"{OUT}/figures/fig1_cor_vs_velocity.pdf",
+    log:
+        f"{OUT}/logs/figures/figure1.log",
     shell:
-        "{ANALYSIS} figure1 {input} {output.png}"
+        "{ANALYSIS} figure1 {input:q} {output.png:q} 2> {log:q}"
 
 
 rule figure_force_vs_compression:
@@ -17,8 +19,10 @@ rule figure_force_vs_compression:
     output:
         png=report(f"{OUT}/figures/fig2_force_vs_compression.png", caption="../report/fig2.rst", category="Figures"),
         pdf=f"{OUT}/figures/fig2_force_vs_compression.pdf",
+    log:
+        f"{OUT}/logs/figures/figure2.log",
     shell:
-        "{ANALYSIS} figure2 {input} {output.png}"
+        "{ANALYSIS} figure2 {input:q} {output.png:q} 2> {log:q}"
 
 
 rule figure_contact_time:
@@ -28,8 +32,10 @@ rule figure_contact_time:
     output:
         png=report(f"{OUT}/figures/fig3_contact_time.png", caption="../report/fig3.rst", category="Figures"),
         pdf=f"{OUT}/figures/fig3_contact_time.pdf",
+    log:
+        f"{OUT}/logs/figures/figure3.log",
     shell:
-        "{ANALYSIS} figure3 {input.table} {input.theory} {output.png}"
+        "{ANALYSIS} figure3 {input.table:q} {input.theory:q} {output.png:q} 2> {log:q}"
 
 
 rule figure_cor_vs_scaled_velocity:
@@ -39,8 +45,10 @@ rule figure_cor_vs_scaled_velocity:
     output:
         png=report(f"{OUT}/figures/fig4_cor_vs_scaled_velocity.png", caption="../report/fig4.rst", category="Figures"),
         pdf=f"{OUT}/figures/fig4_cor_vs_scaled_velocity.pdf",
+    log:
+        f"{OUT}/logs/figures/figure4.log",
     shell:
-        "{ANALYSIS} figure4 {input.sweep} {input.critical} {output.png}"
+        "{ANALYSIS} figure4 {input.sweep:q} {input.critical:q} {output.png:q} 2> {log:q}"
 
 
 rule figure_critical_velocity:
@@ -50,18 +58,24 @@ rule figure_critical_velocity:
     output:
         png=report(f"{OUT}/figures/fig5_critical_velocity.png", caption="../report/fig5.rst", category="Figures"),
         pdf=f"{OUT}/figures/fig5_critical_velocity.pdf",
+    log:
+        f"{OUT}/logs/figures/figure5.log",
     shell:
-        "{ANALYSIS} figure5 {input.critical} {input.summary} {output.png}"
+        "{ANALYSIS} figure5 {input.critical:q} {input.summary:q} {output.png:q} 2> {log:q}"
 
 
 rule figure_deformed_disk:
     input:
-        record=DEFORMED_EXAMPLE,
+        record=study_records("deformed_example"),
+        series=[r.replace(".json", ".npz") for r in study_records("deformed_example")],
+        final=[r.replace(".json", ".final.data") for r in study_records("deformed_example")],
     output:
         png=report(f"{OUT}/figures/fig6_deformed_disk.png", caption="../report/fig6.rst", category="Figures"),
         pdf=f"{OUT}/figures/fig6_deformed_disk.pdf",
+    log:
+        f"{OUT}/logs/figures/figure6.log",
     shell:
-        "{ANALYSIS} figure6 {input.record} {output.png}"
+        "{ANALYSIS} figure6 {input.record:q} {output.png:q} 2> {log:q}"
 
 
 rule figure_a_vs_b:
@@ -70,5 +84,7 @@ rule figure_a_vs_b:
     output:
         png=report(f"{OUT}/figures/fig7_a_vs_b.png", caption="../report/fig7.rst", category="Figures"),
         pdf=f"{OUT}/figures/fig7_a_vs_b.pdf",
+    log:
+        f"{OUT}/logs/figures/figure7.log",
     shell:
-        "{ANALYSIS} figure7 {input} {output.png}"
+        "{ANALYSIS} figure7 {input:q} {output.png:q} 2> {log:q}"

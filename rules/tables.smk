@@ -3,38 +3,47 @@
 
 rule cor_table:
     input:
-        COR_RECORDS,
+        study_records("cor_vs_velocity"),
     output:
         f"{OUT}/tables/cor_T0.csv",
+    log:
+        f"{OUT}/logs/tables/cor_table.log",
     shell:
-        "{ANALYSIS} table {output} {input}"
+        "{ANALYSIS} table {output:q} {input:q} 2> {log:q}"
 
 
 rule contact_time_table:
     input:
-        CONTACT_RECORDS,
+        study_records("contact_time"),
     output:
         f"{OUT}/tables/contact_time.csv",
+    log:
+        f"{OUT}/logs/tables/contact_time_table.log",
     shell:
-        "{ANALYSIS} table {output} {input}"
+        "{ANALYSIS} table {output:q} {input:q} 2> {log:q}"
 
 
 rule force_series_table:
     input:
-        FORCE_RECORDS,
+        records=study_records("force_vs_compression"),
+        series=[r.replace(".json", ".npz") for r in study_records("force_vs_compression")],
     output:
         f"{OUT}/tables/force_vs_compression.csv",
+    log:
+        f"{OUT}/logs/tables/force_series_table.log",
     shell:
-        "{ANALYSIS} force-series {output} {input}"
+        "{ANALYSIS} force-series {output:q} {input.records:q} 2> {log:q}"
 
 
 rule theory_curves:
     output:
         f"{OUT}/tables/theory_contact_time.csv",
+    log:
+        f"{OUT}/logs/tables/theory_curves.log",
     params:
-        velocities=sorted(set(COR["velocities"]) | set(CONTACT["velocities"])),
+        velocities=sorted(set(COR["velocities"]) | set(PROFILE["contact_time"]["velocities"])),
     shell:
-        "{ANALYSIS} theory {output} {params.velocities}"
+        "{ANALYSIS} theory {output:q} {params.velocities} 2> {log:q}"
 
 
 rule summary:
@@ -45,18 +54,24 @@ rule summary:
         avb=f"{OUT}/tables/a_vs_b.csv",
     output:
         f"{OUT}/tables/summary.json",
+    log:
+        f"{OUT}/logs/tables/summary.log",
+    params:
+        compare=COMPARED,
     shell:
-        "{ANALYSIS} summary {output} --cor {input.cor} --contact {input.contact} --force {input.force} "
-        "--avb {input.avb}"
+        "{ANALYSIS} summary {output:q} --cor {input.cor:q} --contact {input.contact:q} "
+        "--force {input.force:q} --avb {input.avb:q} --compare {params.compare:q} 2> {log:q}"
 
 
 rule sweep_table:
     input:
-        SWEEP_RECORDS + SWEEP_REFERENCE,
+        study_records("temperature_sweep"),
     output:
         f"{OUT}/tables/temperature_sweep.csv",
+    log:
+        f"{OUT}/logs/tables/sweep_table.log",
     shell:
-        "{ANALYSIS} table {output} {input}"
+        "{ANALYSIS} table {output:q} {input:q} 2> {log:q}"
 
 
 rule critical_velocity:
@@ -65,18 +80,22 @@ rule critical_velocity:
     output:
         table=f"{OUT}/tables/critical_velocity.csv",
         summary=f"{OUT}/tables/critical_velocity.json",
+    log:
+        f"{OUT}/logs/tables/critical_velocity.log",
     params:
         high=SWEEP["velocities"],
         low=SWEEP["low_velocities"],
     shell:
-        "{ANALYSIS} critical {input} {output.table} {output.summary} "
-        "--high {params.high} --low {params.low}"
+        "{ANALYSIS} critical {input:q} {output.table:q} {output.summary:q} "
+        "--high {params.high} --low {params.low} 2> {log:q}"
 
 
 rule a_vs_b_table:
     input:
-        AVB_RECORDS,
+        study_records("a_vs_b"),
     output:
         f"{OUT}/tables/a_vs_b.csv",
+    log:
+        f"{OUT}/logs/tables/a_vs_b_table.log",
     shell:
-        "{ANALYSIS} table {output} {input}"
+        "{ANALYSIS} table {output:q} {input:q} 2> {log:q}"

@@ -26,58 +26,64 @@ $defs:
     minItems: 1
     uniqueItems: true
     items: {$ref: "#/$defs/velocity"}
-  radius:
-    type: integer
-    minimum: 3
-  modes:
-    type: integer
-    enum: [437, 1189]
+  entry:
+    type: object
+    description: >
+      one model of a study: {model: NAME, scene field or knob: value}; a list runs each value.
+      The names and ranges of the knobs are the registry's (`diskimpact models`); the scene
+      sheet checks every entry against it before anything runs.
+    required: [model]
+    properties:
+      model: {type: string}
+      vary:
+        type: object
+        description: the one knob this series changes, with its values
+        minProperties: 1
+        maxProperties: 1
+        additionalProperties: {type: array, minItems: 1, uniqueItems: true}
+      thermal:
+        type: object
+        description: settings of the T > 0 samples only
+    additionalProperties:
+      anyOf:
+        - {type: [number, string]}
+        - {type: array, minItems: 1, uniqueItems: true, items: {type: [number, string]}}
+  entries:
+    type: array
+    minItems: 1
+    items: {$ref: "#/$defs/entry"}
   profile:
     type: object
     required: [results, cor_vs_velocity, force_vs_compression, contact_time, temperature_sweep, a_vs_b]
     additionalProperties: false
     properties:
-      results: {type: string}
+      results: {type: string, minLength: 1}
       cor_vs_velocity:
         type: object
-        required: [velocities, model_a_radius, model_b_modes]
+        required: [velocities, models]
         additionalProperties: false
         properties:
           velocities: {$ref: "#/$defs/velocities"}
-          model_a_radius: {$ref: "#/$defs/radius"}
-          model_b_modes:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items: {$ref: "#/$defs/modes"}
+          models: {$ref: "#/$defs/entries"}
       force_vs_compression:
         type: object
-        required: [velocities, model_b_modes]
+        required: [velocities, models]
         additionalProperties: false
         properties:
           velocities: {$ref: "#/$defs/velocities"}
-          model_b_modes: {$ref: "#/$defs/modes"}
+          models: {$ref: "#/$defs/entries"}
       contact_time:
         type: object
-        required: [radii, velocities, dt]
+        required: [velocities, models]
         additionalProperties: false
         properties:
-          dt: {type: number, exclusiveMinimum: 0, description: "model A time step, sqrt(m/kappa)"}
-          radii:
-            type: array
-            minItems: 2
-            uniqueItems: true
-            items: {$ref: "#/$defs/radius"}
           velocities: {$ref: "#/$defs/velocities"}
+          models: {$ref: "#/$defs/entries"}
       temperature_sweep:
         type: object
-        required: [model_a_radius, model_a_dt, model_b_modes, temperatures, velocities,
-                   low_velocities, samples, deformed_example]
+        required: [temperatures, velocities, low_velocities, samples, models, deformed_example]
         additionalProperties: false
         properties:
-          model_a_dt: {type: number, exclusiveMinimum: 0}
-          model_a_radius: {$ref: "#/$defs/radius"}
-          model_b_modes: {$ref: "#/$defs/modes"}
           temperatures:
             type: array
             minItems: 2
@@ -85,39 +91,16 @@ $defs:
             items: {type: number, exclusiveMinimum: 0}
           velocities: {$ref: "#/$defs/velocities"}
           low_velocities: {$ref: "#/$defs/velocities"}
-          samples: {type: integer, minimum: 2}
+          samples: {type: integer, minimum: 2, maximum: 1000}
+          models: {$ref: "#/$defs/entries"}
           deformed_example:
-            type: object
-            required: [temperature, velocity, seed]
-            additionalProperties: false
-            properties:
-              temperature: {type: number, minimum: 0}
-              velocity: {$ref: "#/$defs/velocity"}
-              seed: {type: integer, minimum: 1}
+            allOf:
+              - {$ref: "#/$defs/entry"}
+              - {required: [model, temperature, velocity, seed]}
       a_vs_b:
         type: object
-        required: [velocities, model_a_radii, model_a_wall_decays, model_a_lattice_angles,
-                   model_b_modes, model_b_wall_decays, model_b_dt]
+        required: [velocities, series]
         additionalProperties: false
         properties:
           velocities: {$ref: "#/$defs/velocities"}
-          model_a_radii:
-            type: array
-            minItems: 2
-            uniqueItems: true
-            items: {$ref: "#/$defs/radius"}
-          model_a_wall_decays:
-            type: array
-            uniqueItems: true
-            items: {type: number, exclusiveMinimum: 0}
-          model_a_lattice_angles:
-            type: array
-            uniqueItems: true
-            items: {type: number, minimum: -180, maximum: 180}
-          model_b_modes: {$ref: "#/$defs/modes"}
-          model_b_wall_decays:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items: {type: number, exclusiveMinimum: 0}
-          model_b_dt: {type: number, exclusiveMinimum: 0}
+          series: {$ref: "#/$defs/entries"}

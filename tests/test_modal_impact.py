@@ -6,8 +6,9 @@ import math
 import numpy as np
 import pytest
 
-import diskimpact.modal as modal
-from diskimpact.modal import hamiltonian, modes, rim, thermal
+from diskimpact import hertz
+from diskimpact.impact import run_impact
+from diskimpact.modal import hamiltonian, modes, thermal
 from diskimpact.record import REQUIRED_KEYS, load_record
 from diskimpact.scene import Scene, SceneError
 
@@ -17,26 +18,25 @@ SIGMA = 1.0 / 3.0
 @pytest.fixture(scope="module")
 def impact_437(tmp_path_factory):
     prefix = tmp_path_factory.mktemp("modal") / "impact"
-    record = modal.run_impact(Scene(model="B", impact_velocity=0.01, modes=437), out_prefix=prefix)
+    record = run_impact(Scene(model="B", impact_velocity=0.01, modes=437), out=prefix.with_suffix(".json"))
     return record, prefix
 
 
-def test_record_has_shared_schema(impact_437, tmp_path):
-    record, _ = impact_437
+def test_record_has_shared_schema(impact_437):
+    record, prefix = impact_437
     data = json.loads(record.to_json())
     assert all(key in data for key in REQUIRED_KEYS)
-    assert record.model == "B" and record.contact_time_lattice is None
-    assert record.params["mode_count"] == 424 and record.params["n_max"] == 30
-    assert record.params["gap"] > 0 and record.params["quadrature_points"] > 10
+    assert record.model == "B" and "contact_time_lattice" not in record.details
+    assert record.settings["mode_count"] == 424 and record.settings["n_max"] == 30
+    assert record.settings["gap"] > 0 and record.settings["quadrature_points"] > 10
     assert 0.9 < record.cor < 1.0
     assert record.contact_time > 0 and record.max_force > 0 and record.steps > 0
-    record.write(tmp_path / "r.json")
-    assert load_record(tmp_path / "r.json").cor == record.cor
+    assert load_record(prefix.with_suffix(".json")).cor == record.cor
 
 
 def test_series_file_written_with_units(impact_437):
     record, prefix = impact_437
-    assert record.outputs == {"series": prefix.name + ".npz"}
+    assert record.outputs == {"series": prefix.name + ".npz", "final_data": prefix.name + ".final.data"}
     with np.load(prefix.with_name(prefix.name + ".npz")) as series:
         for name in ("time", "compression", "force", "energy", "velocity", "indentation", "rim_gap"):
             assert series[name].shape == series["time"].shape
@@ -50,17 +50,17 @@ def test_series_file_written_with_units(impact_437):
 
 def test_start_gap_makes_wall_energy_negligible():
     scene = Scene(model="B", impact_velocity=0.05, modes=40)
-    record = modal.run_impact(scene)
+    record = run_impact(scene)
     table = modes.select_modes(40, SIGMA)
     system = hamiltonian.build_system(table, scene.wall_decay, scene.wall_strength,
-                                      record.params["window_half_width"])
-    start = hamiltonian.wall_energy(record.params["start_height"], np.zeros(40), system)
+                                      record.settings["window_half_width"])
+    start = hamiltonian.wall_energy(record.settings["start_height"], np.zeros(40), system)
     kinetic = 0.5 * system.mass * scene.impact_velocity**2
     assert start / kinetic == pytest.approx(scene.gap_tolerance, rel=1e-9)
 
 
 def test_cor_below_one_and_falls_with_velocity():
-    cors = [modal.run_impact(Scene(model="B", impact_velocity=v, modes=60)).cor for v in (0.01, 0.1, 0.2)]
+    cors = [run_impact(Scene(model="B", impact_velocity=v, modes=60)).cor for v in (0.01, 0.1, 0.2)]
     assert 1.0 > cors[0] > cors[1] > cors[2] > 0.8
 
 
@@ -71,15 +71,12 @@ def _peak_ratio(velocity, wall_decay=None, modes_=437):
 
     with tempfile.TemporaryDirectory() as scratch:
         prefix = Path(scratch) / "s"
-        modal.run_impact(Scene(model="B", impact_velocity=velocity, modes=modes_, wall_decay=wall_decay),
-                         out_prefix=prefix)
+        run_impact(Scene(model="B", impact_velocity=velocity, modes=modes_, wall_decay=wall_decay),
+                   out=prefix.with_suffix(".json"))
         with np.load(prefix.with_name("s.npz")) as series:
             force, indentation = series["force"], series["indentation"]
     peak = int(np.argmax(force))
-    f = force[peak]
-    seed_h = f / math.pi * (math.log(4 * math.pi / (f * (1 - SIGMA**2))) - 1)
-    assert rim.hertz_force(seed_h, SIGMA) == pytest.approx(f, rel=1e-10)
-    return indentation[peak] / seed_h
+    return indentation[peak] / hertz.hertz_compression(force[peak], SIGMA)
 
 
 def test_indentation_near_seed_hertz_law_at_peak():
@@ -115,25 +112,25 @@ def test_thermal_modes_have_equipartition_energy():
 
 def test_same_seed_same_result_at_finite_temperature():
     scene = Scene(model="B", impact_velocity=0.05, modes=60, temperature=0.02, seed=11)
-    first, again = modal.run_impact(scene), modal.run_impact(scene)
-    other = modal.run_impact(scene.with_(seed=12))
+    first, again = run_impact(scene), run_impact(scene)
+    other = run_impact(scene.with_(seed=12))
     assert first.cor == again.cor and first.steps == again.steps
     assert other.cor != first.cor
-    assert first.params["thermal_energy_per_mode"] == pytest.approx(0.02 * math.pi / 1459)
+    assert first.settings["thermal_energy_per_mode"] == pytest.approx(0.02 * math.pi / 1459)
 
 
-def test_model_a_scene_rejected():
-    with pytest.raises(SceneError, match="model B"):
-        modal.run_impact(Scene(model="A", impact_velocity=0.1))
+def test_model_a_knob_rejected():
+    with pytest.raises(SceneError, match="model B has no setting 'radius'"):
+        Scene(model="B", impact_velocity=0.1, radius=20)
 
 
-def test_unsupported_mode_count_rejected_by_run():
-    with pytest.raises(SceneError, match="not supported"):
-        modal.run_impact(Scene(model="B", impact_velocity=0.1, modes=10**6))
+def test_unsupported_mode_count_rejected_before_the_run():
+    with pytest.raises(SceneError, match="modes"):
+        Scene(model="B", impact_velocity=0.1, modes=10**6)
 
 
 def test_thermal_contact_ends_only_back_at_the_start_height(tmp_path):
-    record = modal.run_impact(Scene(model="B", modes=60, impact_velocity=0.005, temperature=0.02, seed=2),
-                        out_prefix=tmp_path / "hot")
+    record = run_impact(Scene(model="B", modes=60, impact_velocity=0.005, temperature=0.02, seed=2),
+                        out=tmp_path / "hot.json")
     series = np.load(tmp_path / record.outputs["series"])
     assert series["compression"][-1] <= series["compression"][0] + 1e-12

@@ -1,9 +1,11 @@
-"""Model B's symplectic integrator: order, energy conservation, failure modes."""
+"""Model B's symplectic integrator: order, energy conservation, failure modes, the loop's pieces."""
+
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
 
-import diskimpact.modal as modal
+from diskimpact.impact import run_impact
 from diskimpact.errors import ContactNotOverError, InstabilityError
 from diskimpact.modal import hamiltonian, integrate, modes
 from diskimpact.scene import Scene
@@ -72,9 +74,97 @@ def test_production_loop_matches_pure_steps(system):
     assert trajectory.series["time"][-1] == pytest.approx(trajectory.steps * 5e-3)
 
 
+@pytest.mark.parametrize("order", [4, 2])
+def test_production_step_is_the_composition_step(system, order):
+    """make_step (merged kicks, precomputed rotations) against composition_step, in contact."""
+    rng = np.random.default_rng(11)
+    q, p = rng.normal(0, 1e-4, system.modes), rng.normal(0, 1e-4, system.modes)
+    state = hamiltonian.State(1.02, -system.mass * 0.1, q, p)
+    wall = hamiltonian.wall_forces(state.y0, state.q, system)
+    assert wall[1] > 0.1  # in contact
+    stepped, wall_after = integrate.make_step(system, 5e-3, order)(state, wall)
+    reference = integrate.composition_step(state, 5e-3, system, integrate.SCHEMES[order])
+    assert stepped.y0 == pytest.approx(reference.y0, rel=1e-15)
+    assert stepped.p0 == pytest.approx(reference.p0, rel=1e-14)
+    for mine, theirs in ((stepped.q, reference.q), (stepped.p, reference.p)):
+        np.testing.assert_allclose(mine, theirs, rtol=0, atol=1e-14 * np.max(np.abs(theirs)))
+    expected = hamiltonian.wall_forces(stepped.y0, stepped.q, system)
+    assert wall_after[0] == expected[0] and np.array_equal(wall_after[2], expected[2])
+
+
+def test_series_sampled_at_start_every_interval_and_end(system):
+    trajectory = integrate.run_impact_dynamics(system, _start(system), 5e-3,
+                                               1e-6 * 0.5 * system.mass * 0.1**2, sample_every=7)
+    steps = np.round(trajectory.series["time"] / 5e-3).astype(int)
+    assert steps[-1] == trajectory.steps and trajectory.steps % 7 != 0
+    np.testing.assert_array_equal(steps[:-1], 7 * np.arange(len(steps) - 1))
+    assert set(trajectory.series) == set(integrate.SERIES)
+
+
+def test_step_budget_raises_contact_not_over(system):
+    with pytest.raises(ContactNotOverError, match="contact not over after 50 steps"):
+        integrate.run_impact_dynamics(system, _start(system), 5e-3, 1e-8, max_steps=50)
+
+
+def test_energy_guard_raises_on_drift(system):
+    with pytest.raises(InstabilityError, match="energy drift .* exceeds the bound 1e-12"):
+        integrate.run_impact_dynamics(system, _start(system), 5e-3, 1e-8, drift_bound=1e-12)
+
+
+@dataclass(frozen=True)
+class ToyWall:
+    """A modal system with another wall coupling: heights y0 + offset + W Q at a few points."""
+
+    omega: np.ndarray
+    modal_mass: np.ndarray
+    mass: float
+    rim_matrix: np.ndarray  # W (points x modes)
+    offset: np.ndarray      # heights of the undeformed points above y0
+    wall_decay: float = 200.0
+    wall_strength: float = 0.05
+
+
+def toy_wall_forces(y0, q, toy):
+    """(V, -dV/dy0, -dV/dQ, edge share) of V = V0 sum exp(-a (y0 + offset + W Q))."""
+    density = np.exp(-toy.wall_decay * (y0 + toy.offset + toy.rim_matrix @ q))
+    energy = toy.wall_strength * float(density.sum())
+    force_q = toy.wall_decay * toy.wall_strength * (toy.rim_matrix.T @ density)
+    return energy, toy.wall_decay * energy, force_q, 0.0
+
+
+@pytest.fixture(scope="module")
+def toy():
+    rng = np.random.default_rng(2)
+    modes_, points = 12, 5
+    return ToyWall(omega=rng.uniform(1.0, 20.0, modes_), modal_mass=rng.uniform(0.5, 2.0, modes_),
+                   mass=3.0, rim_matrix=rng.normal(0, 0.1, (points, modes_)),
+                   offset=rng.uniform(0.0, 0.02, points))
+
+
+def test_toy_wall_coupling_runs_through_the_same_loop(toy):
+    """Another wall_forces and system, the unchanged make_step, run_until and observers."""
+    state = hamiltonian.State(0.05, -toy.mass * 0.1, np.zeros(12), np.zeros(12))
+    wall = toy_wall_forces(state.y0, state.q, toy)
+    energy0 = integrate.total_energy(state, wall, toy)
+    guard, extremes = integrate.EnergyGuard(toy, energy0, 1e-5, 1e-3), integrate.Extremes()
+    stop = 1e-9 * energy0
+    steps, final, final_wall = integrate.run_until(
+        state, wall, integrate.make_step(toy, 1e-3, 4, toy_wall_forces),
+        integrate.contact_over(stop),
+        (guard.observe, extremes.observe, integrate.StepBudget(10**5, 1e-3, "toy").observe))
+    assert final.p0 > 0 and final_wall[0] <= stop
+    assert extremes.max_force > 10 * toy_wall_forces(0.05, np.zeros(12), toy)[1]
+    assert abs(guard.drift) < 1e-10 and guard.max_drift < 1e-8  # H conserved
+    assert hamiltonian.internal_energy(final.q, final.p, toy) > 1e-3 * energy0  # modes excited
+    again = state
+    for _ in range(steps):
+        again = integrate.composition_step(again, 1e-3, toy, wall_forces=toy_wall_forces)
+    assert again.p0 == pytest.approx(final.p0, rel=1e-10)
+
+
 @pytest.mark.parametrize("velocity", [0.1, 0.01])
 def test_energy_conserved_over_whole_impact_437_modes(velocity):
-    record = modal.run_impact(Scene(model="B", impact_velocity=velocity, modes=437))
+    record = run_impact(Scene(model="B", impact_velocity=velocity, modes=437))
     assert abs(record.energy_drift) <= 1e-6
     assert record.energy_drift_max <= 1e-6
 
@@ -82,21 +172,21 @@ def test_energy_conserved_over_whole_impact_437_modes(velocity):
 @pytest.mark.parametrize("velocity, during_contact", [(0.2, 1e-4), (0.003, 1e-6)])
 def test_energy_conserved_over_whole_impact_few_modes(velocity, during_contact):
     """After contact the error is back to ~1e-10; during a v = 0.2 c contact it reaches 2e-5."""
-    record = modal.run_impact(Scene(model="B", impact_velocity=velocity, modes=40))
+    record = run_impact(Scene(model="B", impact_velocity=velocity, modes=40))
     assert abs(record.energy_drift) <= 1e-8
     assert record.energy_drift_max <= during_contact
 
 
 def test_too_large_time_step_raises_instability():
     with pytest.raises(InstabilityError, match="unstable"):
-        modal.run_impact(Scene(model="B", impact_velocity=0.2, modes=40, dt=0.05))
+        run_impact(Scene(model="B", impact_velocity=0.2, modes=40, dt=0.05))
 
 
 def test_tight_drift_bound_raises_instability():
     with pytest.raises(InstabilityError, match="energy drift"):
-        modal.run_impact(Scene(model="B", impact_velocity=0.2, modes=40, energy_drift_bound=1e-9))
+        run_impact(Scene(model="B", impact_velocity=0.2, modes=40, energy_drift_bound=1e-9))
 
 
 def test_step_budget_exhausted_raises_contact_not_over():
     with pytest.raises(ContactNotOverError, match="not over"):
-        modal.run_impact(Scene(model="B", impact_velocity=0.1, modes=40, max_steps=300))
+        run_impact(Scene(model="B", impact_velocity=0.1, modes=40, max_steps=300))

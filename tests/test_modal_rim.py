@@ -1,11 +1,9 @@
 """Rim height, wall energy and forces, and the convergence of the rim quadrature."""
 
-import math
-
 import numpy as np
 import pytest
 
-import diskimpact.modal as modal
+from diskimpact.impact import run_impact
 from diskimpact.modal import hamiltonian, integrate, modes, rim
 from diskimpact.scene import Scene
 
@@ -71,31 +69,24 @@ def test_rim_quadrature_converged_at_contact(table, contact_state):
 
 def test_cor_converged_in_quadrature_spacing():
     scene = Scene(model="B", impact_velocity=0.1, modes=60)
-    default = modal.run_impact(scene)
-    finer = modal.run_impact(scene, spacing=0.5 * default.params["quadrature_spacing"])
-    assert finer.params["quadrature_points"] > 1.9 * default.params["quadrature_points"]
+    default = run_impact(scene)
+    finer = run_impact(scene.with_(quadrature_spacing=0.5 * default.settings["quadrature_spacing"]))
+    assert finer.settings["quadrature_points"] > 1.9 * default.settings["quadrature_points"]
     assert abs(finer.cor - default.cor) < 1e-12
     assert abs(finer.max_force / default.max_force - 1) < 1e-10
 
 
 def test_window_wide_enough_in_default_run():
-    record = modal.run_impact(Scene(model="B", impact_velocity=0.2, modes=60))
-    assert record.params["window_restarts"] == 0
-    assert record.params["window_edge_share"] < rim.EDGE_TOLERANCE
+    record = run_impact(Scene(model="B", impact_velocity=0.2, modes=60))
+    assert record.settings["window_restarts"] == 0
+    assert record.settings["window_edge_share"] < rim.EDGE_TOLERANCE
 
 
 def test_too_narrow_window_is_widened(monkeypatch):
     scene = Scene(model="B", impact_velocity=0.1, modes=60)
-    reference = modal.run_impact(scene)
+    reference = run_impact(scene)
     monkeypatch.setattr(rim, "window_half_width", lambda *args: 0.08)
-    widened = modal.run_impact(scene)
-    assert widened.params["window_restarts"] >= 1
-    assert widened.params["window_edge_share"] < rim.EDGE_TOLERANCE
+    widened = run_impact(scene)
+    assert widened.settings["window_restarts"] >= 1
+    assert widened.settings["window_edge_share"] < rim.EDGE_TOLERANCE
     assert widened.cor == pytest.approx(reference.cor, abs=1e-10)
-
-
-def test_hertz_law_inverts_seed_relation():
-    for h in (1e-4, 1e-3, 1e-2, 0.1):
-        force = rim.hertz_force(h, SIGMA)
-        back = force / math.pi * (math.log(4 * math.pi / (force * (1 - SIGMA**2))) - 1)
-        assert back == pytest.approx(h, rel=1e-12)

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from diskimpact.errors import ContactNotOverError, InstabilityError
-from diskimpact.lammps_driver import DECK, deck_variables, lammps_class, run_impact
+from diskimpact.impact import run_impact
+from diskimpact.lammps_driver import DECK, deck_variables, lammps_class
 from diskimpact.lammps_files import write_disk_data, write_wall_table
 from diskimpact.lattice import build_disk
 
@@ -90,14 +91,14 @@ def test_wall_table_matches_exact_exponential(small_scene):
 def test_start_gap_is_far_enough(small_scene):
     default = run_impact(small_scene(impact_velocity=0.05))
     farther = run_impact(small_scene(impact_velocity=0.05, gap_tolerance=1e-10))
-    assert farther.params["gap"] > default.params["gap"]
+    assert farther.settings["gap"] > default.settings["gap"]
     assert abs(default.cor - farther.cor) < 1e-5
 
 
 def test_contact_time_and_compression_grow_with_radius(small_scene):
     small = run_impact(small_scene(radius=5, impact_velocity=0.1))
     large = run_impact(small_scene(radius=9, impact_velocity=0.1))
-    assert large.contact_time_lattice > small.contact_time_lattice
+    assert large.details["contact_time_lattice"] > small.details["contact_time_lattice"]
     assert 0 < small.max_compression < 0.5 and 0 < large.max_compression < 0.5
 
 
@@ -112,9 +113,9 @@ def test_step_budget_exhausted_is_an_error_not_a_cor(small_scene):
 
 
 def test_outputs_written_beside_the_record(small_scene, tmp_path):
-    record = run_impact(small_scene(impact_velocity=0.1), out_prefix=tmp_path / "run")
+    record = run_impact(small_scene(impact_velocity=0.1), out=tmp_path / "run.json")
     series = np.load(tmp_path / record.outputs["series"])
-    assert series["final_positions"].shape == (record.params["n_points"], 2)
+    assert series["final_positions"].shape == (record.settings["n_points"], 2)
     assert series["time"].shape == series["force"].shape == series["compression"].shape
     assert series["compression"].max() == pytest.approx(record.max_compression)
     assert (tmp_path / record.outputs["final_data"]).exists()
@@ -123,10 +124,10 @@ def test_outputs_written_beside_the_record(small_scene, tmp_path):
 def test_hot_fast_impact_deforms_plastically_and_cold_slow_one_does_not(small_scene):
     hot_fast = run_impact(small_scene(radius=8, impact_velocity=0.3, temperature=0.05, seed=1))
     cold_slow = run_impact(small_scene(radius=8, impact_velocity=0.01))
-    assert hot_fast.extra["inverted_triangles"] > 0
-    assert hot_fast.extra["shape_residual"] > 0.5
-    assert cold_slow.extra["inverted_triangles"] == 0
-    assert cold_slow.extra["shape_residual"] < 0.05
+    assert hot_fast.details["inverted_triangles"] > 0
+    assert hot_fast.details["shape_residual"] > 0.5
+    assert cold_slow.details["inverted_triangles"] == 0
+    assert cold_slow.details["shape_residual"] < 0.05
     assert hot_fast.cor < cold_slow.cor
 
 
@@ -134,8 +135,8 @@ def test_thermal_contact_ends_only_back_at_the_start_height(small_scene, tmp_pat
     # A thermal rim can leave the wall and touch it again while the disk is still slow;
     # the run must not stop (and report a COR) in between.
     record = run_impact(small_scene(radius=8, impact_velocity=0.005, temperature=0.02, seed=2),
-                        out_prefix=tmp_path / "hot")
+                        out=tmp_path / "hot.json")
     series = np.load(tmp_path / record.outputs["series"])
     assert series["compression"][-1] <= series["compression"][0]
-    assert record.params["gap"] == pytest.approx(record.params["gap_formula"])
-    assert record.params["gap"] > 3 * 0.02**0.5
+    assert record.settings["gap"] == pytest.approx(record.settings["gap_formula"])
+    assert record.settings["gap"] > 3 * 0.02**0.5

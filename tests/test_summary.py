@@ -2,30 +2,39 @@
 
 import pytest
 
+from diskimpact import models
 from diskimpact.analysis import summary
 
 
-def row(model, v, cor, **fields):
+def row(model, v, cor, knob=None, **fields):
+    """A table row as analysis.tables writes it (curve from the registry, tags as tag_*)."""
     base = {"model": model, "impact_velocity": v, "cor": cor, "radius": None, "modes": None,
             "wall_decay": 100.0 if model == "A" else 500.0, "lattice_angle": 0.0 if model == "A" else None,
-            "dt": 1.6e-3 if model == "A" else 5e-3, "temperature": 0.0, "seed": 1}
-    return base | fields
+            "dt": 1.6e-3 if model == "A" else 5e-3, "temperature": 0.0, "seed": 1, "tag_knob": knob}
+    base |= fields
+    spec = models.get(model)
+    base["curve"] = spec.curve_label(base)
+    base["disk_radius"] = spec.disk_radius(base)
+    return base
 
 
 def test_cor_summary_compares_model_a_with_the_largest_mode_count():
     rows = [row("A", 0.1, 0.96, radius=20), row("A", 0.2, 0.92, radius=20),
             row("B", 0.1, 0.949, modes=437), row("B", 0.2, 0.887, modes=437),
             row("B", 0.1, 0.950, modes=1189), row("B", 0.2, 0.889, modes=1189)]
-    result = summary.cor_summary(rows)
+    result = summary.cor_summary(rows, ("A R20", "B 1189"))
     assert result["a_b_compared"] == ["A R20", "B 1189"]
     assert result["max_abs_a_minus_b_high_velocity"] == pytest.approx(0.031)
     assert result["max_abs_mode_count_difference"] == pytest.approx(0.002)
 
 
 def test_a_vs_b_extrapolates_model_a_linearly_in_inverse_radius():
-    rows = [row("A", 0.1, 0.95 + 0.4 / r, radius=r) for r in (10, 20, 40)]
-    rows += [row("A", 0.1, 0.97, radius=20, wall_decay=25.0), row("A", 0.1, 0.975, radius=20, lattice_angle=30.0),
-             row("B", 0.1, 0.949, modes=1189)]
+    rows = [row("A", 0.1, 0.95 + 0.4 / r, "radius", radius=r) for r in (10, 20, 40)]
+    rows += [row("A", 0.1, 0.97, "wall_decay", radius=20, wall_decay=25.0),
+             row("A", 0.1, 0.95 + 0.4 / 20, "wall_decay", radius=20),
+             row("A", 0.1, 0.975, "lattice_angle", radius=20, lattice_angle=30.0),
+             row("A", 0.1, 0.95 + 0.4 / 20, "lattice_angle", radius=20),
+             row("B", 0.1, 0.949, "none", modes=1189)]
     result = summary.a_vs_b_summary(rows)[0.1]
     assert result["model_a_extrapolated_R_to_infinity"] == pytest.approx(0.95)
     assert result["gap_extrapolated"] == pytest.approx(0.001)
@@ -37,13 +46,11 @@ def test_a_vs_b_extrapolates_model_a_linearly_in_inverse_radius():
 def test_contact_time_summary_fits_every_radius():
     import math
 
-    rows = [{"radius": r, "impact_velocity": v, "inverted_triangles": 0,
+    rows = [{"disk_radius": float(r), "impact_velocity": v, "inverted_triangles": 0,
              "contact_time": 1.02 * math.pi * math.sqrt(math.log(4 / v)) * (1 + 0.01 * r / 40)}
             for r in (40, 80) for v in (0.01, 0.1)]
-    for row in rows:
-        row["contact_time_lattice"] = row["contact_time"] * row["radius"]
-    rows.append({"radius": 80, "impact_velocity": 0.2, "inverted_triangles": 2006, "contact_time": 5.3,
-                 "contact_time_lattice": 424.0, "cor": 0.5})
+    rows.append({"disk_radius": 80.0, "impact_velocity": 0.2, "inverted_triangles": 2006, "contact_time": 5.3,
+                 "cor": 0.5})
     result = summary.contact_time_summary(rows)
     assert result["all_radii"]["alpha"] == pytest.approx(1.02 * 1.015, rel=1e-6)
     assert result["all_radii"]["points"] == 4  # the plastic run is left out

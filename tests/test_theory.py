@@ -5,14 +5,16 @@ import math
 import numpy as np
 import pytest
 
+from diskimpact import hertz
 from diskimpact.analysis import theory
 
 
-def test_hertz_force_inverts_the_seed_relation():
+def test_theory_hertz_law_is_the_hertz_module():
+    """analysis calls theory.hertz_force(array): the law of diskimpact.hertz, at sigma = 1/3."""
     compressions = np.array([1e-5, 1e-3, 0.02, 0.2])
-    forces = theory.hertz_force(compressions)
-    np.testing.assert_allclose(theory.hertz_compression(forces), compressions, rtol=1e-10)
-    assert np.all(np.diff(forces) > 0)
+    np.testing.assert_array_equal(theory.hertz_force(compressions),
+                                  hertz.hertz_force(compressions, 1 / 3))
+    assert theory.hertz_compression is hertz.hertz_compression
 
 
 def test_hertz_force_approaches_its_small_compression_limit():
@@ -21,11 +23,6 @@ def test_hertz_force_approaches_its_small_compression_limit():
     deviations = [abs(r - 1) for r in ratios]
     assert deviations == sorted(deviations, reverse=True)
     assert deviations[-1] < 0.1  # 0.92 at h = 1e-12 R: the corrections are ln(ln) slow
-
-
-def test_hertz_force_refuses_compressions_beyond_the_law():
-    with pytest.raises(ValueError):
-        theory.hertz_force(0.7)
 
 
 def test_elastic_quasistatic_impact_returns_all_energy():

@@ -3,7 +3,6 @@
 import csv
 from pathlib import Path
 import re
-import shutil
 import subprocess
 import sys
 
@@ -33,8 +32,27 @@ def job_counts(dry_run_output):
 def test_dry_run_is_clean(profile, tmp_path):
     result = snakemake("-n", "--config", f"profile={profile}", f"results={tmp_path}")
     counts = job_counts(result.stdout)
-    assert counts["model_a_impact"] > 0 and counts["model_b_impact"] > 0
+    assert counts["impact"] > 0 and counts["samples"] > 0
     assert "figure_cor_vs_velocity" in counts
+
+
+def test_config_entry_with_another_models_knob_is_refused_before_anything_runs(tmp_path):
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    config["profiles"]["quick"]["cor_vs_velocity"]["models"].append({"model": "B", "radius": 5})
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(config))
+    result = snakemake("-n", "--configfile", str(bad), "--config", f"results={tmp_path}", check=False)
+    assert result.returncode != 0
+    assert "model B has no setting 'radius'" in result.stdout + result.stderr
+
+
+def test_every_file_an_impact_writes_is_declared(quick_results):
+    undeclared = [p for p in (quick_results / "runs").rglob("*")
+                  if p.is_file() and not p.name.endswith((".json", ".npz", ".final.data"))]
+    assert undeclared == []
+    for record in (quick_results / "runs").rglob("*.json"):
+        stem = record.with_suffix("")
+        assert stem.with_name(stem.name + ".npz").exists() and stem.with_name(stem.name + ".final.data").exists()
 
 
 def test_config_schema_rejects_bad_values(tmp_path):
@@ -91,8 +109,7 @@ def test_changing_one_velocity_reruns_only_its_jobs(quick_results, tmp_path):
     changed.write_text(yaml.safe_dump(config))
     result = snakemake("-n", "--configfile", str(changed), "--config", f"results={quick_results}")
     counts = job_counts(result.stdout)
-    assert counts["model_a_impact"] == 1
-    assert counts["model_b_impact"] == len(quick["cor_vs_velocity"]["model_b_modes"])
+    assert counts["impact"] == len(quick["cor_vs_velocity"]["models"])
     for untouched in ("contact_time_table", "force_series_table", "figure_force_vs_compression"):
         assert untouched not in counts
 

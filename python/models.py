@@ -1,0 +1,197 @@
+"""The model registry: every model is one object looked up by name (after scipy's solve_ivp METHODS).
+
+A model says what it is (name, label), which knobs it has beyond the shared scene fields
+(each with a default, a type and a unit), its own time step and wall, how to check a scene,
+and how to run one: ``run(scene) -> diskimpact.record.ImpactResult``, with no file I/O.
+The CLI, the scene, the workflow and the analysis ask the registry; none of them branches on
+a model's name.
+
+Adding a model: write a folder (or module group) with a ``Model`` subclass instance in it and
+add one line to BUILTIN below, or call ``register(model)`` (tests do this).
+"""
+
+from dataclasses import dataclass
+import importlib
+import math
+
+
+class SceneError(ValueError):
+    """A scene that cannot be simulated; the message names the bad field."""
+
+
+# name -> "module:attribute" of the model object; imported on first use, so that asking the
+# registry does not load LAMMPS or build mode tables.
+BUILTIN = {
+    "A": "diskimpact.lammps_driver:MODEL",
+    "B": "diskimpact.modal.model:MODEL",
+}
+
+_registered = {}
+
+
+@dataclass(frozen=True)
+class Knob:
+    """One model-specific setting: name, default, unit, help; type int, float or str.
+
+    minimum / maximum bound numbers (inclusive), choices bound strings, optional lets None
+    stand for "the model's own rule" (the help says which).
+    """
+
+    name: str
+    default: object
+    unit: str
+    help: str
+    type: type = float
+    minimum: float | None = None
+    maximum: float | None = None
+    choices: tuple = ()
+    optional: bool = False
+
+    @property
+    def option(self):
+        """The command-line flag: radius -> --radius."""
+        return "--" + self.name.replace("_", "-")
+
+    def check(self, value, model):
+        """Return `value` if it is a valid setting of this knob, else raise SceneError."""
+        where = f"{self.name} (model {model})"
+        if value is None and self.optional:
+            return None
+        if self.type is str:
+            if not isinstance(value, str) or (self.choices and value not in self.choices):
+                raise SceneError(f"{where} must be one of {', '.join(self.choices)}, got {value!r}")
+            return value
+        if self.type is int and not (isinstance(value, int) and not isinstance(value, bool)):
+            raise SceneError(f"{where} must be an integer, got {value!r}")
+        if not is_number(value):
+            raise SceneError(f"{where} must be a finite number, got {value!r}")
+        if (self.minimum is not None and value < self.minimum) or (
+                self.maximum is not None and value > self.maximum):
+            raise SceneError(f"{where} must be in [{self.minimum}, {self.maximum}] {self.unit}, got {value!r}")
+        return float(value) if self.type is float else value
+
+
+class Model:
+    """The interface every model fills in; subclass it and set the class attributes.
+
+    name, label         "A", "model A" (tables and figure legends use label)
+    description         one line for `diskimpact models`
+    length_unit, time_unit  units of the model's own lengths and times ("d0", "R", ...)
+    default_dt, default_wall_decay  the paper's settings, in time_unit and 1/length_unit
+    knobs               tuple of Knob, the model's settings beyond the shared scene fields
+    size_knob           the knob that sets the resolution (radius, modes) or None
+    size_quantity       what that knob measures, for summary keys ("mode_count")
+    inputs              files (relative to the project root) whose edit invalidates its runs
+    """
+
+    name = ""
+    label = ""
+    description = ""
+    length_unit = "R"
+    time_unit = "R / c"
+    default_dt = None
+    default_wall_decay = None
+    knobs = ()
+    size_knob = None
+    size_quantity = None
+    inputs = ()
+
+    def knob(self, name):
+        for knob in self.knobs:
+            if knob.name == name:
+                return knob
+        raise KeyError(name)
+
+    def validate(self, scene):
+        """Checks beyond each knob's own range; raise SceneError. Default: none."""
+
+    def run(self, scene, verbose=False):
+        """Run one impact of `scene`; return an ImpactResult. No file I/O."""
+        raise NotImplementedError
+
+    def param_units(self):
+        """Units of the scene fields whose unit depends on the model, and of every knob."""
+        return {"dt": self.time_unit, "wall_decay": f"1 / {self.length_unit}",
+                "wall_strength": self.wall_strength_unit(), **{k.name: k.unit for k in self.knobs}}
+
+    def wall_strength_unit(self):
+        return "energy per wall point"
+
+    def disk_radius(self, params):
+        """The disk radius R in the model's length unit (1 where lengths are in R)."""
+        return 1.0
+
+    def curve_label(self, params):
+        """Short name of a curve in tables and summaries: 'A R20', 'B 437'."""
+        if self.size_knob is None:
+            return self.name
+        return f"{self.name} {params[self.size_knob]}"
+
+    def legend_label(self, params):
+        """Name of a curve in figure legends: 'model A, R = 20 d0'."""
+        if self.size_knob is None:
+            return self.label
+        knob = self.knob(self.size_knob)
+        return f"{self.label}, {knob.name} = {params[knob.name]} {knob.unit}"
+
+
+def register(model):
+    """Add `model` (a Model) to the registry under model.name; returns it."""
+    if not model.name or not isinstance(model, Model):
+        raise TypeError(f"register needs a Model with a name, got {model!r}")
+    _registered[model.name] = model
+    return model
+
+
+def unregister(name):
+    """Remove a model registered with `register` (the built-in ones stay)."""
+    _registered.pop(name, None)
+
+
+def names():
+    """Every registered model name, built-in first."""
+    return list(BUILTIN) + [name for name in _registered if name not in BUILTIN]
+
+
+def get(name):
+    """The model called `name`; SceneError naming the registered ones if there is none."""
+    if name in _registered:
+        return _registered[name]
+    if name in BUILTIN:
+        module, attribute = BUILTIN[name].split(":")
+        return register(getattr(importlib.import_module(module), attribute))
+    raise SceneError(f"model must be one of {', '.join(names())}, got {name!r}")
+
+
+def all_models():
+    return [get(name) for name in names()]
+
+
+def all_knobs():
+    """{knob name: Knob} over every model; models sharing a knob name share its type."""
+    knobs = {}
+    for model in all_models():
+        for knob in model.knobs:
+            known = knobs.setdefault(knob.name, knob)
+            if known.type is not knob.type:
+                raise TypeError(f"knob {knob.name} has type {knob.type.__name__} in model {model.name} "
+                                f"and {known.type.__name__} elsewhere")
+    return knobs
+
+
+def describe():
+    """The text `diskimpact models` prints: each model with its knobs, defaults and units."""
+    lines = []
+    for model in all_models():
+        lines.append(f"{model.name}: {model.label} - {model.description}")
+        lines.append(f"    dt                 default {model.default_dt:g} {model.time_unit}")
+        lines.append(f"    wall_decay         default {model.default_wall_decay:g} / {model.length_unit}")
+        for knob in model.knobs:
+            default = "model's rule" if knob.default is None else f"{knob.default}"
+            lines.append(f"    {knob.name:<18} default {default} {knob.unit}  ({knob.help})")
+    return "\n".join(lines)
+
+
+def is_number(value):
+    """A finite int or float (not a bool, NaN or infinity)."""
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)

@@ -1,0 +1,164 @@
+"""The scene sheet: config.yaml's studies as one table, a row per impact or per sample group.
+
+Each study lists model entries ({model: NAME, field or knob: value, ...}); a list value runs
+each of its values. A row knows its study, its name (the record's path under runs/<study>/),
+the scene fields it sets, the seeds of a sample group (None for a single impact) and the tags
+its records carry, so that the analysis selects runs by tag and never by a magic value.
+Every row's scene is built (and so checked against the model registry) when the sheet is.
+"""
+
+from dataclasses import dataclass, field
+import itertools
+import shlex
+
+from . import models
+from .scene import Scene, SceneError
+
+# Scene fields a config entry may set, with their command-line flags; knobs add their own.
+FIELD_FLAGS = {"velocity": "--velocity", "temperature": "--temperature", "seed": "--seed",
+               "dt": "--dt", "wall_decay": "--wall-decay"}
+SCENE_NAMES = {"velocity": "impact_velocity"}
+
+
+def fmt(number):
+    """How a number appears in a path: 0.1 -> '0.1', 1e-05 -> '1e-05' (15 significant digits)."""
+    return f"{number:.15g}" if isinstance(number, (int, float)) else str(number)
+
+
+@dataclass(frozen=True)
+class Row:
+    """One impact (seeds None) or one group of samples that differ only in their seed."""
+
+    study: str
+    name: str
+    fields: dict
+    tags: dict
+    seeds: tuple | None = None
+
+    @property
+    def model(self):
+        return self.fields["model"]
+
+    def scene(self, seed=None):
+        """The Scene this row runs (for a group: the sample with `seed`)."""
+        values = {SCENE_NAMES.get(k, k): v for k, v in self.fields.items()}
+        if seed is not None:
+            values["seed"] = seed
+        return Scene(**values)
+
+    def cli_args(self):
+        """The `diskimpact impact|sweep` arguments (shell-quoted) that run this row."""
+        knobs = models.all_knobs()
+        words = ["--model", self.model]
+        for key, value in sorted(self.fields.items()):
+            if key == "model" or (key == "seed" and self.seeds is not None):
+                continue
+            words += [FIELD_FLAGS.get(key) or knobs[key].option, repr(value) if isinstance(value, float) else str(value)]
+        if self.seeds is not None:
+            words += ["--seeds", ",".join(str(s) for s in self.seeds)]
+        for key, value in sorted(self.tags.items()):
+            words += ["--tag", f"{key}={value}"]
+        return shlex.join(words)
+
+
+@dataclass
+class Sheet:
+    rows: list = field(default_factory=list)
+
+    def add(self, row):
+        for other in self.rows:
+            if (other.study, other.name) == (row.study, row.name):
+                raise SceneError(f"config: two scenes of study {row.study} share the path {row.name} "
+                                 f"({other.fields} and {row.fields}); make their numbers differ in "
+                                 "the first 15 digits")
+        self._check(row)
+        self.rows.append(row)
+
+    def _check(self, row):
+        try:
+            for seed in row.seeds or (None,):
+                row.scene(seed)
+            allowed = set(FIELD_FLAGS) | {"model"} | {k.name for k in models.get(row.model).knobs}
+            unknown = sorted(set(row.fields) - allowed)
+            if unknown:
+                raise SceneError(f"{unknown[0]!r} is a scene field the workflow does not set "
+                                 f"(it sets {', '.join(FIELD_FLAGS)} and the model's knobs)")
+        except SceneError as error:
+            raise SceneError(f"config, study {row.study}, entry {row.fields}: {error}") from None
+
+    def get(self, study, name):
+        for row in self.rows:
+            if row.study == study and row.name == name:
+                return row
+        raise KeyError(f"no scene {name} in study {study}")
+
+    def select(self, study, groups=None, **tags):
+        """Rows of `study` whose tags include `tags`; groups True/False keeps only groups/impacts."""
+        return [row for row in self.rows if row.study == study
+                and (groups is None or (row.seeds is not None) == groups)
+                and all(row.tags.get(k) == v for k, v in tags.items())]
+
+
+def row_name(fields, seeds=None):
+    """A path stem from a row's settings, in key order whatever the order in the config:
+    A_dt0.0064_radius40_T0_v0.1_s1 (groups: no seed)."""
+    parts = [fields["model"]]
+    parts += [f"{k}{fmt(v)}" for k, v in sorted(fields.items()) if k not in ("model", "velocity", "temperature", "seed")]
+    parts += [f"T{fmt(fields.get('temperature', 0))}", f"v{fmt(fields['velocity'])}"]
+    if seeds is None:
+        parts.append(f"s{fields.get('seed', 1)}")
+    return "_".join(parts)
+
+
+def expand(entry):
+    """One entry -> a dict per combination of its list values (in the entry's order)."""
+    plain = {k: v for k, v in entry.items() if k not in ("vary", "thermal")}
+    keys = list(plain)
+    choices = [v if isinstance(v, list) else [v] for v in plain.values()]
+    return [dict(zip(keys, combo)) for combo in itertools.product(*choices)]
+
+
+def _impact(sheet, study, fields, tags):
+    sheet.add(Row(study, row_name(fields), fields, {"study": study, **tags}))
+
+
+def build_sheet(profile):
+    """The Sheet of one profile of config.yaml."""
+    sheet = Sheet()
+    simple = (("cor_vs_velocity", "models"), ("force_vs_compression", "models"), ("contact_time", "models"))
+    for study, key in simple:
+        section = profile[study]
+        for entry in section[key]:
+            for fields in expand(entry):
+                for v in section["velocities"]:
+                    _impact(sheet, study, fields | {"velocity": v}, {})
+    _temperature_sweep(sheet, profile["temperature_sweep"])
+    _a_vs_b(sheet, profile["a_vs_b"])
+    return sheet
+
+
+def _temperature_sweep(sheet, sweep):
+    seeds = tuple(range(1, sweep["samples"] + 1))
+    velocities = sorted(set(sweep["velocities"]) | set(sweep["low_velocities"]))
+    for entry in sweep["models"]:
+        for fields in expand(entry):
+            for v in velocities:
+                _impact(sheet, "temperature_sweep", fields | {"velocity": v}, {"role": "reference"})
+                for t in sweep["temperatures"]:
+                    group = fields | entry.get("thermal", {}) | {"temperature": t, "velocity": v}
+                    sheet.add(Row("temperature_sweep", row_name(group, seeds), group,
+                                  {"study": "temperature_sweep", "role": "sample"}, seeds))
+    example = dict(sweep["deformed_example"])
+    _impact(sheet, "deformed_example", example, {})
+
+
+def _a_vs_b(sheet, study):
+    for number, entry in enumerate(study["series"], 1):
+        vary = entry.get("vary") or {"none": [None]}
+        (knob, values), = vary.items()
+        for fields in expand(entry):
+            for value in values:
+                changed = fields if knob == "none" else fields | {knob: value}
+                for v in study["velocities"]:
+                    _impact(sheet, "a_vs_b", changed | {"velocity": v},
+                            {"series": number, "knob": knob, "value": "" if value is None else value})

@@ -1,0 +1,49 @@
+"""The deck's `variable ... index` defaults are the constants Python uses, stated once in
+diskimpact.defaults: a change on one side fails here instead of splitting the two."""
+
+import re
+
+import pytest
+
+from diskimpact import defaults, units
+from diskimpact.lammps_driver import DECK, MODEL
+from diskimpact.lammps_files import THERMAL_MARGIN
+from diskimpact.scene import SHARED_FIELDS
+
+
+def deck_defaults():
+    found = {}
+    for line in DECK.read_text().splitlines():
+        match = re.match(r"variable\s+(\w+)\s+index\s+(\S+)", line)
+        if match:
+            found[match.group(1)] = match.group(2)
+    return found
+
+
+@pytest.mark.parametrize("variable, value", [
+    ("dt", defaults.LATTICE_DT),
+    ("a", defaults.LATTICE_WALL_DECAY),
+    ("ntable", defaults.WALL_TABLE_POINTS),
+    ("eps", defaults.GAP_TOLERANCE),
+    ("margin", THERMAL_MARGIN),
+    ("every", SHARED_FIELDS["sample_every"][0]),
+    ("maxsteps", SHARED_FIELDS["max_steps"][0]),
+    ("driftmax", defaults.ENERGY_DRIFT_BOUND),
+    ("T", 0.0),
+])
+def test_deck_default_equals_the_python_constant(variable, value):
+    assert float(deck_defaults()[variable]) == pytest.approx(value, rel=1e-15)
+
+
+def test_deck_wall_strength_and_springs_are_the_python_ones():
+    deck = DECK.read_text()
+    assert deck_defaults()["V0"] == "$(v_a/2)" and defaults.WALL_STRENGTH_RATIO == 0.5
+    assert re.search(rf"bond_coeff\s+1\s+{units.LAMMPS_BOND_K}\s+1.0", deck)
+    assert deck_defaults()["datafile"].endswith(f"disk_R{defaults.LATTICE_RADIUS}.data")
+    assert deck_defaults()["wall"] == MODEL.knob("wall_form").default
+
+
+def test_model_a_defaults_are_the_registry_ones():
+    assert MODEL.default_dt == defaults.LATTICE_DT
+    assert MODEL.knob("table_points").default == defaults.WALL_TABLE_POINTS
+    assert MODEL.knob("radius").default == defaults.LATTICE_RADIUS
