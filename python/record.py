@@ -75,12 +75,8 @@ class Configuration:
 
 
 @dataclass
-class ImpactResult:
-    """What a model's run returns; shared measures in the units of RECORD_UNITS.
-
-    series: {SERIES_KEYS: 1D arrays}; settings: what the model derived from the scene (gap,
-    point count, integrator, ...); results: its own measures; units: of settings and results.
-    """
+class Measures:
+    """What every model measures, in the units of RECORD_UNITS (the fields of SHARED_MEASURES and steps)."""
 
     cor: float
     contact_time: float
@@ -89,6 +85,17 @@ class ImpactResult:
     energy_drift: float
     energy_drift_max: float
     steps: int
+
+
+@dataclass
+class ImpactResult(Measures):
+    """What a model's run returns: the shared Measures, and
+
+    series: {SERIES_KEYS: 1D arrays}; configuration: the points before and after; settings:
+    what the model derived from the scene (gap, point count, integrator, ...); results: its
+    own measures; units: of settings and results; versions: of the software it ran.
+    """
+
     series: dict
     configuration: Configuration
     settings: dict = field(default_factory=dict)
@@ -102,7 +109,7 @@ class RecordError(ValueError):
 
 
 @dataclass
-class ImpactRecord:
+class ImpactRecord(Measures):
     """One impact, as written to JSON (see the module docstring)."""
 
     model: str
@@ -110,13 +117,6 @@ class ImpactRecord:
     params: dict
     param_units: dict
     tags: dict
-    cor: float
-    contact_time: float
-    max_compression: float
-    max_force: float
-    energy_drift: float
-    energy_drift_max: float
-    steps: int
     wall_seconds: float
     specific: dict
     versions: dict
@@ -168,12 +168,7 @@ def build_record(scene, result, wall_seconds, tags=None):
         params=params,
         param_units={name: unit for name, (_, unit, _) in _shared_units().items()} | spec.param_units(),
         tags=dict(tags or {}),
-        cor=float(result.cor),
-        contact_time=float(result.contact_time),
-        max_compression=float(result.max_compression),
-        max_force=float(result.max_force),
-        energy_drift=float(result.energy_drift),
-        energy_drift_max=float(result.energy_drift_max),
+        **{name: float(getattr(result, name)) for name in SHARED_MEASURES},
         steps=int(result.steps),
         wall_seconds=float(wall_seconds),
         specific={spec.name: {"settings": _plain(result.settings), "results": _plain(result.results),
