@@ -14,8 +14,8 @@ HIGH_VELOCITY = 0.1  # the seed: models A and B "almost identical" for v >= 0.1 
 
 
 def is_plastic(row):
-    """A model A run that left inverted lattice triangles behind."""
-    return bool(row.get("inverted_triangles"))
+    """A run its model judges plastically deformed (model A: inverted lattice triangles)."""
+    return bool(row.get("plastic"))
 
 
 def cor_summary(rows, compare=None):
@@ -33,7 +33,7 @@ def cor_summary(rows, compare=None):
     for row in rows:
         curves[row["curve"]][row["impact_velocity"]] = row["cor"]
         by_model[row["model"]][row["curve"]] = _size(row)
-        if row.get("inverted_triangles") is not None:
+        if row.get("plastic") is not None:
             can_deform.add(row["model"])
         if is_plastic(row):
             plastic[row["curve"]].add(row["impact_velocity"])
@@ -132,15 +132,6 @@ def force_summary(rows):
             "peak_force": max(r["force"] for r in run),
         }
     return summary
-
-
-def a_vs_b_series(rows):
-    """{model: {knob: {value: [rows]}}} of the a_vs_b study, from the rows' tags (knob 'none':
-    the model at its paper settings)."""
-    series = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
-    for row in rows:
-        series[row["model"]][row["tag_knob"]][row["tag_value"]].append(row)
-    return series
 
 
 def a_vs_b_summary(rows):

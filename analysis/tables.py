@@ -18,7 +18,8 @@ class RecordTable(RecordAnalysis):
 
     Columns: the shared scene fields, the curve and legend label the model gives, every knob,
     the shared measures, disk_radius (R in the model's length unit), temperature_points (the
-    mass points T0 refers to), every model's own results, and the tags as tag_<key>.
+    mass points T0 refers to), plastic (1/0, empty for a model that cannot deform plastically),
+    every model's own results, and the tags as tag_<key>.
     results["columns"]: their union in that order (a knob or result a row lacks is empty).
     """
 
@@ -34,6 +35,11 @@ class RecordTable(RecordAnalysis):
         row.update({name: getattr(record, name) for name in MEASURES})
         row["disk_radius"] = spec.disk_radius(record.params)
         row["temperature_points"] = record.settings.get("temperature_points")
+        plastic = spec.plastic(record.details)
+        row["plastic"] = None if plastic is None else int(plastic)
+        clash = sorted(set(record.details) & set(row))
+        if clash:
+            raise ValueError(f"{path}: model {record.model}'s result {clash[0]!r} has the name of a shared column")
         row.update(record.details)
         row.update({TAG_PREFIX + key: value for key, value in record.tags.items()})
         self.results["rows"].append(row)

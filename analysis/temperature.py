@@ -111,14 +111,14 @@ def temperature_effect(rows, model, v_min=0.1):
 
 
 def plastic_onset(rows, model):
-    """Per T: fraction of samples with inverted triangles at each velocity (None for a model
-    whose records have no such measure)."""
+    """Per T: fraction of samples its model judges plastic (model A: inverted triangles) at each
+    velocity; None for a model that cannot deform plastically."""
     samples, _ = group_samples(rows)
     onset = {}
-    if all(row.get("inverted_triangles") is None for row in rows if row["model"] == model):
+    if all(row.get("plastic") is None for row in rows if row["model"] == model):
         return None
     for (m, temperature), by_v in sorted(samples.items()):
         if m == model:
-            onset[temperature] = {v: sum((r["inverted_triangles"] or 0) > 0 for r in runs) / len(runs)
+            onset[temperature] = {v: sum(bool(r["plastic"]) for r in runs) / len(runs)
                                   for v, runs in sorted(by_v.items())}
     return onset

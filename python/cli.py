@@ -13,6 +13,7 @@ beside it. Bad input gets one message on stderr, exit status 2, and nothing writ
 
 import argparse
 import json
+import math
 from pathlib import Path
 import sys
 
@@ -81,10 +82,17 @@ def _optional(text, kind):
 
 
 def _tag(text):
+    """KEY=VALUE; a VALUE that reads as JSON (25, 0.1, true, "25") keeps its type."""
     key, sep, value = text.partition("=")
     if not sep or not key:
         raise argparse.ArgumentTypeError(f"a tag looks like KEY=VALUE, got {text!r}")
-    return key, value
+    try:
+        parsed = json.loads(value)
+    except ValueError:
+        return key, value
+    if isinstance(parsed, (dict, list)) or (isinstance(parsed, float) and not math.isfinite(parsed)):
+        return key, value
+    return key, parsed
 
 
 def _seed_list(text):
@@ -129,16 +137,16 @@ def main(argv=None):
 def _impact(args):
     scene = _scene(args, args.seed)
     out = args.out
-    if out is not None and out.is_dir():
-        raise SceneError(f"--out must be a file path, {out} is a folder")
+    if out is not None and (out.is_dir() or out.suffix != ".json"):
+        raise SceneError(f"--out must be a file path ending in .json, got {out}")
     record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose)
     print(record.to_json())
     return 0
 
 
 def _sweep(args):
-    if "{seed}" not in args.out:
-        raise SceneError(f"--out must contain {{seed}}, got {args.out!r}")
+    if "{seed}" not in args.out or not args.out.endswith(".json"):
+        raise SceneError(f"--out must contain {{seed}} and end in .json, got {args.out!r}")
     scenes = [_scene(args, seed) for seed in args.seeds]  # all validated before any run
     for number, scene in enumerate(scenes, 1):
         out = Path(args.out.replace("{seed}", str(scene.seed)))

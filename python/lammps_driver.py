@@ -103,7 +103,11 @@ class LatticeModel(Model):
         return float(params["radius"])
 
     def curve_label(self, params):
-        return f"{self.name} R{params['radius']}"
+        return f"{self.name} R{params['radius']}" + self._non_default(params)
+
+    def plastic(self, results):
+        """Inverted lattice triangles: a point went through the opposite bond."""
+        return results["inverted_triangles"] > 0
 
     def legend_label(self, params):
         return f"{self.label}, R = {params['radius']} d0"

@@ -122,10 +122,22 @@ class Model:
         return 1.0
 
     def curve_label(self, params):
-        """Short name of a curve in tables and summaries: 'A R20', 'B 437'."""
-        if self.size_knob is None:
-            return self.name
-        return f"{self.name} {params[self.size_knob]}"
+        """Short name of a curve in tables and summaries: 'B 437', then every knob (and dt, wall
+        decay) that differs from its default: 'B 437 dt=0.00125 wall_decay=2000'."""
+        size = "" if self.size_knob is None else f" {params[self.size_knob]}"
+        return self.name + size + self._non_default(params)
+
+    def _non_default(self, params):
+        """' name=value' for each setting of `params` away from the model's default."""
+        defaults_ = {"dt": self.default_dt, "wall_decay": self.default_wall_decay,
+                     **{k.name: k.default for k in self.knobs if k.name != self.size_knob}}
+        return "".join(f" {name}={params[name]:g}" if isinstance(params[name], float) else f" {name}={params[name]}"
+                       for name, default in defaults_.items() if name in params and params[name] != default)
+
+    def plastic(self, results):
+        """Whether a run's own results show plastic deformation; None for a model that cannot
+        deform plastically (a continuum of linear elasticity). Default: None."""
+        return None
 
     def legend_label(self, params):
         """Name of a curve in figure legends: 'model A, R = 20 d0'."""
@@ -135,10 +147,28 @@ class Model:
         return f"{self.label}, {knob.name} = {params[knob.name]} {knob.unit}"
 
 
+# Names a knob may not take: the shared scene fields, the workflow's entry keys, Scene attributes.
+RESERVED = {"model", "velocity", "impact_velocity", "temperature", "seed", "dt", "wall_decay",
+            "wall_strength", "wall_strength_ratio", "gap_tolerance", "energy_drift_bound",
+            "sample_every", "max_steps", "knobs", "spec", "with_", "to_dict", "vary", "thermal",
+            "tag", "out", "seeds", "verbose", "none"}
+
+
 def register(model):
-    """Add `model` (a Model) to the registry under model.name; returns it."""
-    if not model.name or not isinstance(model, Model):
-        raise TypeError(f"register needs a Model with a name, got {model!r}")
+    """Add `model` (a Model) to the registry under model.name; returns it.
+
+    Refuses a knob whose name is a shared field or flag, or which another model has with
+    another type: the command line offers every model's knobs as flags.
+    """
+    if not isinstance(model, Model) or not model.name or not model.name.isidentifier():
+        raise TypeError(f"register needs a Model whose name is an identifier, got {model!r}")
+    others = {k.name: k for m in _registered.values() if m.name != model.name for k in m.knobs}
+    for knob in model.knobs:
+        if knob.name in RESERVED or not knob.name.isidentifier():
+            raise TypeError(f"model {model.name}: knob name {knob.name!r} is reserved or not an identifier")
+        if knob.name in others and others[knob.name].type is not knob.type:
+            raise TypeError(f"model {model.name}: knob {knob.name} has type {knob.type.__name__}, "
+                            f"another model's has {others[knob.name].type.__name__}")
     _registered[model.name] = model
     return model
 
@@ -184,8 +214,8 @@ def describe():
     lines = []
     for model in all_models():
         lines.append(f"{model.name}: {model.label} - {model.description}")
-        lines.append(f"    dt                 default {model.default_dt:g} {model.time_unit}")
-        lines.append(f"    wall_decay         default {model.default_wall_decay:g} / {model.length_unit}")
+        lines.append(f"    dt                 default {model.default_dt} {model.time_unit}")
+        lines.append(f"    wall_decay         default {model.default_wall_decay} / {model.length_unit}")
         for knob in model.knobs:
             default = "model's rule" if knob.default is None else f"{knob.default}"
             lines.append(f"    {knob.name:<18} default {default} {knob.unit}  ({knob.help})")

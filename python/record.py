@@ -8,7 +8,8 @@ configuration (FILE.npz) and the final configuration as a LAMMPS data file (FILE
 which MDAnalysis and OVITO read), each to a temporary name renamed into place at the end.
 
 Record schema diskimpact.impact/2:
-    model, model_label, params (the scene: everything a rerun needs), param_units, tags (which
+    model, model_label, params (the scene: Scene(**params) runs it again), derived (wall_strength
+    V0 = ratio * a), param_units (of params and derived), tags (which
     study, knob and value the workflow ran it for), the shared measures (cor, contact_time,
     max_compression, max_force, energy_drift, energy_drift_max, steps, wall_seconds) with
     their units in `units`, specific = {model: {settings, results, units}}, versions, commit,
@@ -18,10 +19,12 @@ Record schema diskimpact.impact/2:
 from dataclasses import asdict, dataclass, field
 import json
 import math
+import numbers
 import os
 from pathlib import Path
 import platform
 import subprocess
+import tempfile
 
 import numpy as np
 
@@ -29,6 +32,7 @@ from . import models
 from .errors import InstabilityError
 
 SCHEMA = "diskimpact.impact/2"
+MAX_COR = 10.0  # a rebound ten times faster than the impact is no coefficient of restitution
 OLD_SCHEMAS = ("diskimpact.impact/1",)
 
 SHARED_MEASURES = ("cor", "contact_time", "max_compression", "max_force", "energy_drift",
@@ -115,6 +119,7 @@ class ImpactRecord(Measures):
     model: str
     model_label: str
     params: dict
+    derived: dict
     param_units: dict
     tags: dict
     wall_seconds: float
@@ -142,30 +147,59 @@ class ImpactRecord(Measures):
         return json.dumps(self.to_dict(), indent=2, sort_keys=True, allow_nan=False)
 
 
+def measure_problems(values):
+    """What is wrong with the shared measures in `values` (a dict or object), as messages.
+
+    The record builder and the record reader both ask this, so that nothing is written that
+    cannot be read back.
+    """
+    get = values.get if isinstance(values, dict) else lambda name: getattr(values, name, None)
+    problems = [f"{name} must be a finite number, got {get(name)!r}" for name in SHARED_MEASURES
+                if not _finite_real(get(name))]
+    steps = get("steps")
+    if not (isinstance(steps, numbers.Integral) and not isinstance(steps, bool) and steps >= 1):
+        problems.append(f"steps must be a positive integer, got {steps!r}")
+    if not problems and not 0 < get("cor") < MAX_COR:
+        problems.append(f"cor {get('cor')!r} is not a coefficient of restitution (0 < e < {MAX_COR})")
+    return problems
+
+
 def check_result(scene, result):
-    """Raise InstabilityError if a result holds a non-finite measure or drifted past its bound."""
-    bad = [name for name in SHARED_MEASURES
-           if not isinstance(getattr(result, name), (int, float)) or not math.isfinite(getattr(result, name))]
-    if bad:
-        raise InstabilityError(f"model {scene.model}: non-finite result ({', '.join(bad)}): "
-                               "the run went unstable")
-    if abs(result.energy_drift_max) > scene.energy_drift_bound:
-        raise InstabilityError(f"model {scene.model}: energy drift {result.energy_drift_max:.3g} exceeds "
+    """Raise InstabilityError unless every number of `result` is finite, its COR one, and its
+    energy within the scene's drift bound; TypeError if its series lack a key."""
+    problems = measure_problems(result)
+    bad_series = [key for key in SERIES_KEYS if key in result.series
+                  and not np.all(np.isfinite(np.asarray(result.series[key], dtype=float)))]
+    bad_numbers = [key for key, value in {**result.settings, **result.results}.items()
+                   if isinstance(value, numbers.Real) and not _finite_real(value)]
+    if bad_series:
+        problems.append(f"non-finite series ({', '.join(bad_series)})")
+    if bad_numbers:
+        problems.append(f"non-finite results ({', '.join(bad_numbers)})")
+    if problems:
+        raise InstabilityError(f"model {scene.model}: {'; '.join(problems)}: the run went unstable")
+    drift = max(abs(result.energy_drift), abs(result.energy_drift_max))
+    if drift > scene.energy_drift_bound:
+        raise InstabilityError(f"model {scene.model}: energy drift {drift:.3g} exceeds "
                                f"{scene.energy_drift_bound:g}: the run went unstable")
     missing = [key for key in SERIES_KEYS if key not in result.series]
     if missing:
         raise TypeError(f"model {scene.model}: its series lack {', '.join(missing)}")
 
 
+def _finite_real(value):
+    return isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
+
+
 def build_record(scene, result, wall_seconds, tags=None):
     """The record of `result`, a run of `scene`; tags (str -> str/number) from the workflow."""
     check_result(scene, result)
     spec = scene.spec
-    params = scene.to_dict() | {"wall_strength": scene.wall_strength}
     return ImpactRecord(
         model=spec.name,
         model_label=spec.label,
-        params=params,
+        params=scene.to_dict(),
+        derived={"wall_strength": scene.wall_strength},
         param_units={name: unit for name, (_, unit, _) in _shared_units().items()} | spec.param_units(),
         tags=dict(tags or {}),
         **{name: float(getattr(result, name)) for name in SHARED_MEASURES},
@@ -187,6 +221,8 @@ def _shared_units():
 def output_paths(record_path):
     """{role: path} of the files written for a record at `record_path` (FILE.json)."""
     record_path = Path(record_path)
+    if record_path.suffix != ".json":
+        raise ValueError(f"a record path ends in .json, got {record_path}")
     stem = record_path.with_suffix("")
     return {"record": record_path, "series": stem.with_name(stem.name + ".npz"),
             "final_data": stem.with_name(stem.name + ".final.data")}
@@ -201,7 +237,7 @@ def write_outputs(record, result, record_path):
     paths = output_paths(record_path)
     paths["record"].parent.mkdir(parents=True, exist_ok=True)
     record.outputs = {"series": paths["series"].name, "final_data": paths["final_data"].name}
-    staged = {role: path.with_name(f".{path.name}.{os.getpid()}.tmp") for role, path in paths.items()}
+    staged = {role: _temporary_beside(path) for role, path in paths.items()}
     try:
         with staged["series"].open("wb") as handle:
             np.savez_compressed(handle, **series_arrays(result))
@@ -213,6 +249,13 @@ def write_outputs(record, result, record_path):
         for path in staged.values():
             path.unlink(missing_ok=True)
     return paths
+
+
+def _temporary_beside(path):
+    """A new, unique file name in path's folder (another process writing the same record gets another)."""
+    handle, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(handle)
+    return Path(name)
 
 
 def series_arrays(result):
@@ -269,8 +312,7 @@ def write_lammps_data(path, positions, bonds, header, radius):
     Path(path).write_text("\n".join(lines) + "\n")
 
 
-REQUIRED_KEYS = tuple(f.name for f in ImpactRecord.__dataclass_fields__.values()
-                      if f.name not in ("outputs", "units", "schema"))
+REQUIRED_KEYS = tuple(f.name for f in ImpactRecord.__dataclass_fields__.values() if f.name != "schema")
 
 
 def load_record(path):
@@ -285,8 +327,8 @@ def load_record(path):
     schema = data.get("schema")
     if schema in OLD_SCHEMAS:
         raise RecordError(f"{path}: record schema {schema} is older than this diskimpact's {SCHEMA}; "
-                          "rebuild it (delete it and rerun `snakemake -j2`, or rerun "
-                          "`diskimpact impact ... --out` with the params it lists)")
+                          "rebuild it: delete it and rerun `snakemake -j2` (the workflow's records), "
+                          "or run its scene again with `diskimpact impact`")
     if schema != SCHEMA:
         raise RecordError(f"{path}: unknown record schema {schema!r} (expected {SCHEMA})")
     missing = [key for key in REQUIRED_KEYS if key not in data]
@@ -301,22 +343,29 @@ def load_record(path):
 
 
 def _check_fields(record, path):
+    from .scene import Scene
+
     try:
         models.get(record.model)
     except models.SceneError as error:
         raise RecordError(f"{path}: {error}") from None
-    for name in SHARED_MEASURES + ("wall_seconds",):
-        if not models.is_number(getattr(record, name)):
-            raise RecordError(f"{path}: {name} must be a finite number, got {getattr(record, name)!r}")
-    if not (isinstance(record.steps, int) and record.steps >= 1):
-        raise RecordError(f"{path}: steps must be a positive integer, got {record.steps!r}")
-    if not 0 < record.cor < 10:
-        raise RecordError(f"{path}: cor {record.cor!r} is not a coefficient of restitution")
-    for name in ("params", "param_units", "tags", "specific", "versions", "outputs"):
+    problems = measure_problems(record)
+    if not _finite_real(record.wall_seconds):
+        problems.append(f"wall_seconds must be a finite number, got {record.wall_seconds!r}")
+    for name in ("params", "derived", "param_units", "tags", "specific", "versions", "outputs", "units"):
         if not isinstance(getattr(record, name), dict):
-            raise RecordError(f"{path}: {name} must be an object")
-    if record.model not in record.specific:
-        raise RecordError(f"{path}: specific has no section for model {record.model}")
+            problems.append(f"{name} must be an object")
+    section = record.specific.get(record.model) if isinstance(record.specific, dict) else None
+    if not (isinstance(section, dict) and all(isinstance(section.get(k), dict) for k in ("settings", "results", "units"))):
+        problems.append(f"specific.{record.model} must hold settings, results and units")
+    if problems:
+        raise RecordError(f"{path}: {'; '.join(problems)}")
+    if record.params.get("model") != record.model:
+        raise RecordError(f"{path}: params.model {record.params.get('model')!r} is not the record's model")
+    try:
+        Scene(**record.params)
+    except (models.SceneError, TypeError) as error:
+        raise RecordError(f"{path}: params are not a valid scene: {error}") from None
 
 
 def _plain(values):

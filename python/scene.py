@@ -7,6 +7,7 @@ and the wall come from the model in the registry (diskimpact.models).
 """
 
 import math
+from types import MappingProxyType
 
 from . import defaults, models
 from .models import SceneError, is_number
@@ -15,6 +16,8 @@ __all__ = ["Scene", "SceneError", "MIN_VELOCITY"]
 
 MIN_VELOCITY = 1e-6
 
+FLOAT_FIELDS = ("impact_velocity", "temperature", "dt", "wall_decay", "wall_strength_ratio", "gap_tolerance",
+                "energy_drift_bound")
 SHARED_FIELDS = {
     # name: (default, unit, meaning)
     "impact_velocity": (None, "c", "speed towards the wall at y = 0, > 0"),
@@ -54,12 +57,20 @@ class Scene:
             values["dt"] = spec.default_dt
         if values["wall_decay"] is None:
             values["wall_decay"] = spec.default_wall_decay
+        for name in FLOAT_FIELDS:  # 25 and 25.0 make the same scene and the same record
+            if is_number(values[name]):
+                values[name] = float(values[name])
         object.__setattr__(self, "model", spec.name)
-        object.__setattr__(self, "knobs", {k.name: k.check(knobs[k.name], spec.name) for k in spec.knobs})
+        object.__setattr__(self, "knobs", MappingProxyType(
+            {k.name: k.check(knobs[k.name], spec.name) for k in spec.knobs}))
         for name, value in values.items():
             object.__setattr__(self, name, value)
         _validate_shared(self)
         spec.validate(self)
+
+    def __reduce__(self):
+        """Pickle and copy as the fields that build the scene again (and check it again)."""
+        return _rebuild, (self.to_dict(),)
 
     def __getattr__(self, name):
         knobs = object.__getattribute__(self, "knobs")
@@ -95,6 +106,10 @@ class Scene:
     def to_dict(self):
         """Everything a rerun needs: the model, the shared fields and the model's knobs."""
         return {"model": self.model, **{name: getattr(self, name) for name in SHARED_FIELDS}, **self.knobs}
+
+
+def _rebuild(fields):
+    return Scene(**fields)
 
 
 def _require(condition, message):

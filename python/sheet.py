@@ -9,6 +9,7 @@ Every row's scene is built (and so checked against the model registry) when the 
 
 from dataclasses import dataclass, field
 import itertools
+import json
 import shlex
 
 from . import models
@@ -57,8 +58,18 @@ class Row:
         if self.seeds is not None:
             words += ["--seeds", ",".join(str(s) for s in self.seeds)]
         for key, value in sorted(self.tags.items()):
-            words += ["--tag", f"{key}={value}"]
+            words += ["--tag", f"{key}={_tag_text(value)}"]
         return shlex.join(words)
+
+
+def _tag_text(value):
+    """A tag value as the CLI reads it back with its type: numbers as JSON, other strings plain."""
+    if isinstance(value, str):
+        try:
+            json.loads(value)
+        except ValueError:
+            return value
+    return json.dumps(value)
 
 
 @dataclass
@@ -91,6 +102,26 @@ class Sheet:
             if row.study == study and row.name == name:
                 return row
         raise KeyError(f"no scene {name} in study {study}")
+
+    def curve(self, row):
+        """The curve label the analysis will give this row's records ('A R20', 'B 437')."""
+        scene = row.scene(row.seeds[0] if row.seeds else None)
+        return scene.spec.curve_label(scene.to_dict())
+
+    def compared_curves(self, study):
+        """(first, last) curve of a study: the summary reports their difference."""
+        rows = self.select(study)
+        return self.curve(rows[0]), self.curve(rows[-1])
+
+    def require_distinct_curves(self, study):
+        """Refuse two rows of `study` that the analysis could not tell apart."""
+        seen = {}
+        for row in self.select(study):
+            key = (self.curve(row), row.fields["velocity"], row.fields.get("temperature", 0))
+            if key in seen and seen[key] is not row:
+                raise SceneError(f"config, study {study}: entries {seen[key].fields} and {row.fields} give "
+                                 f"the same curve {key[0]!r}; make them differ in a knob, dt or wall_decay")
+            seen[key] = row
 
     def select(self, study, groups=None, **tags):
         """Rows of `study` whose tags include `tags`; groups True/False keeps only groups/impacts."""
@@ -132,12 +163,21 @@ def build_sheet(profile):
             for fields in expand(entry):
                 for v in section["velocities"]:
                     _impact(sheet, study, fields | {"velocity": v}, {})
+        sheet.require_distinct_curves(study)
     _temperature_sweep(sheet, profile["temperature_sweep"])
     _a_vs_b(sheet, profile["a_vs_b"])
     return sheet
 
 
+def _once_each(study, keys, what):
+    """Refuse a repeated key: the analysis of `study` tells its entries apart by `what`."""
+    repeated = sorted({k for k in keys if keys.count(k) > 1}, key=str)
+    if repeated:
+        raise SceneError(f"config, study {study}: one entry per {what}, but {repeated[0]} comes twice")
+
+
 def _temperature_sweep(sheet, sweep):
+    _once_each("temperature_sweep", [e["model"] for e in sweep["models"]], "model")
     seeds = tuple(range(1, sweep["samples"] + 1))
     velocities = sorted(set(sweep["velocities"]) | set(sweep["low_velocities"]))
     for entry in sweep["models"]:
@@ -153,6 +193,8 @@ def _temperature_sweep(sheet, sweep):
 
 
 def _a_vs_b(sheet, study):
+    _once_each("a_vs_b", [(e["model"], next(iter(e.get("vary") or {"none": 0}))) for e in study["series"]],
+               "(model, varied knob)")
     for number, entry in enumerate(study["series"], 1):
         vary = entry.get("vary") or {"none": [None]}
         (knob, values), = vary.items()

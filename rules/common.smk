@@ -25,6 +25,11 @@ RUN = f"{OUT}/runs/{{study}}/{{name}}"
 SAMPLE = f"{OUT}/runs/{{study}}/{{name}}/s{{seed}}"
 IMPACT_FILES = {"record": ".json", "series": ".npz", "final": ".final.data"}
 
+
+def beside(records, role):
+    """The files of `role` (series, final) written beside these records."""
+    return [path[: -len(".json")] + IMPACT_FILES[role] for path in records]
+
 wildcard_constraints:
     study=r"[a-z_]+",
     name=r"[A-Za-z0-9_.+-]+",
@@ -53,7 +58,7 @@ def model_inputs(wildcards):
 COR = PROFILE["cor_vs_velocity"]
 SWEEP = PROFILE["temperature_sweep"]
 # The curves whose difference the figure-1 summary reports: the first entry minus the last.
-COMPARED = [models.get(e["model"]).curve_label(e) for e in (COR["models"][0], COR["models"][-1])]
+COMPARED = list(SHEET.compared_curves("cor_vs_velocity"))
 
 FIGURE_NAMES = ["fig1_cor_vs_velocity", "fig2_force_vs_compression", "fig3_contact_time",
                 "fig4_cor_vs_scaled_velocity", "fig5_critical_velocity", "fig6_deformed_disk",

@@ -67,8 +67,8 @@ rule figure_critical_velocity:
 rule figure_deformed_disk:
     input:
         record=study_records("deformed_example"),
-        series=[r.replace(".json", ".npz") for r in study_records("deformed_example")],
-        final=[r.replace(".json", ".final.data") for r in study_records("deformed_example")],
+        series=beside(study_records("deformed_example"), "series"),
+        final=beside(study_records("deformed_example"), "final"),
     output:
         png=report(f"{OUT}/figures/fig6_deformed_disk.png", caption="../report/fig6.rst", category="Figures"),
         pdf=f"{OUT}/figures/fig6_deformed_disk.pdf",

@@ -26,7 +26,7 @@ rule contact_time_table:
 rule force_series_table:
     input:
         records=study_records("force_vs_compression"),
-        series=[r.replace(".json", ".npz") for r in study_records("force_vs_compression")],
+        series=beside(study_records("force_vs_compression"), "series"),
     output:
         f"{OUT}/tables/force_vs_compression.csv",
     log:

@@ -86,3 +86,17 @@ def test_bad_sweep_input_exits_2_and_writes_nothing(args, tmp_path, monkeypatch,
 def test_prepare_refuses_an_infinite_wall(tmp_path, capsys):
     assert main(["prepare", "--wall-decay", "inf", "--dir", str(tmp_path / "out")]) == 2
     assert not (tmp_path / "out").exists()
+
+
+def test_out_without_json_suffix_is_refused(tmp_path, capsys):
+    assert main(["impact", "--model", "B", "--modes", "10", "--velocity", "0.1",
+                 "--out", str(tmp_path / "run_v0.1")]) == 2
+    assert "ending in .json" in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_tags_keep_their_type(tmp_path, capsys):
+    out = tmp_path / "r.json"
+    assert main(["impact", "--model", "B", "--modes", "10", "--velocity", "0.1", "--tag", "value=25",
+                 "--tag", "knob=wall_decay", "--tag", "series=2", "--tag", "empty=", "--out", str(out)]) == 0
+    assert json.loads(out.read_text())["tags"] == {"value": 25, "knob": "wall_decay", "series": 2, "empty": ""}

@@ -127,3 +127,42 @@ def test_registered_model_enters_the_scene_sheet(rigid):
 def test_unknown_model_names_the_registered_ones():
     with pytest.raises(SceneError, match="model must be one of A, B"):
         Scene(model="C", impact_velocity=0.1)
+
+
+@pytest.mark.parametrize("name", ["dt", "velocity", "seed", "spec", "not a name"])
+def test_register_refuses_a_knob_named_like_a_shared_field(name):
+    class Clash(RigidDisk):
+        knobs = (models.Knob(name, 1.0, "1", "clashes"),)
+
+    with pytest.raises(TypeError, match="reserved"):
+        models.register(Clash())
+
+
+def test_register_refuses_a_knob_of_another_type_under_a_shared_name():
+    class Clash(RigidDisk):
+        name = "CLASH"
+        knobs = (models.Knob("modes", "many", "", "a string where model B has an int", str),)
+
+    models.get("B")
+    with pytest.raises(TypeError, match="modes"):
+        models.register(Clash())
+
+
+def test_scene_pickles_and_copies_and_its_knobs_are_read_only():
+    import copy
+    import pickle
+
+    scene = Scene(model="A", impact_velocity=0.1, radius=6, wall_decay=25)
+    assert pickle.loads(pickle.dumps(scene)) == scene == copy.deepcopy(scene)
+    assert scene.wall_decay == 25.0 and isinstance(scene.wall_decay, float)
+    with pytest.raises(TypeError):
+        scene.knobs["radius"] = 9
+    with pytest.raises(AttributeError):
+        scene.radius = 9
+
+
+def test_curve_label_tells_apart_settings_away_from_the_default():
+    spec = models.get("A")
+    base = Scene(model="A", impact_velocity=0.1).to_dict()
+    assert spec.curve_label(base) == "A R20"
+    assert spec.curve_label(base | {"wall_form": "lepton", "dt": 3.2e-3}) == "A R20 dt=0.0032 wall_form=lepton"

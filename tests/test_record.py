@@ -90,3 +90,69 @@ def test_reader_refuses_a_truncated_record(tmp_path, text):
     bad.write_text(text)
     with pytest.raises(RecordError, match="cut.json"):
         load_record(bad)
+
+
+def test_record_params_build_the_scene_again(model_b_record):
+    record = load_record(model_b_record)
+    assert Scene(**record.params).to_dict() == record.params
+    assert record.derived["wall_strength"] == pytest.approx(0.5 * record.params["wall_decay"])
+    assert record.tags == {"study": "test"}
+
+
+@pytest.mark.parametrize("field, value", [("cor", -0.5), ("cor", 12.0), ("steps", 0)])
+def test_builder_refuses_what_the_reader_would_refuse(broken, field, value, tmp_path):
+    broken.value = 0.9
+    original = Broken.run
+
+    def run(self, scene, verbose=False):
+        result = original(self, scene, verbose)
+        setattr(result, field, value)
+        return result
+
+    broken.run = run.__get__(broken)
+    with pytest.raises(InstabilityError):
+        run_impact(Scene(model="BROKEN", impact_velocity=0.1), out=tmp_path / "r.json")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_builder_refuses_a_non_finite_series_and_a_final_drift(broken, tmp_path):
+    broken.value = 0.9
+    original = Broken.run
+
+    def nan_series(self, scene, verbose=False):
+        result = original(self, scene, verbose)
+        result.series["force"][1] = math.nan
+        return result
+
+    broken.run = nan_series.__get__(broken)
+    with pytest.raises(InstabilityError, match="series"):
+        run_impact(Scene(model="BROKEN", impact_velocity=0.1))
+
+    def drifted(self, scene, verbose=False):
+        result = original(self, scene, verbose)
+        result.energy_drift = 1.0
+        return result
+
+    broken.run = drifted.__get__(broken)
+    with pytest.raises(InstabilityError, match="drift"):
+        run_impact(Scene(model="BROKEN", impact_velocity=0.1))
+
+
+def test_builder_takes_numpy_numbers(broken):
+    broken.value = np.float32(0.9)
+    assert run_impact(Scene(model="BROKEN", impact_velocity=0.1)).cor == pytest.approx(0.9)
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda d: d.update(specific={"B": {}}), "settings, results and units"),
+    (lambda d: d["params"].pop("impact_velocity"), "not a valid scene"),
+    (lambda d: d["params"].update(radius=20), "not a valid scene"),
+    (lambda d: d.update(steps=True), "steps"),
+])
+def test_reader_checks_the_parts_a_table_needs(model_b_record, tmp_path, change, message):
+    data = json.loads(model_b_record.read_text())
+    change(data)
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps(data))
+    with pytest.raises(RecordError, match=message):
+        load_record(bad)

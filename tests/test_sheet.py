@@ -57,7 +57,7 @@ def test_command_line_of_a_row_runs_exactly_its_scene(profiles):
         args = build_parser().parse_args([command, *words])
         seed = row.seeds[0] if row.seeds else args.seed
         assert _scene(args, seed) == row.scene(seed), row
-        assert dict(args.tag) == {k: str(v) for k, v in row.tags.items()}
+        assert dict(args.tag) == row.tags
 
 
 def test_a_vs_b_rows_carry_knob_and_value(profiles):
@@ -94,3 +94,25 @@ def test_names_and_commands_do_not_depend_on_the_order_of_keys(profiles):
     before, after = build_sheet(quick).rows, build_sheet(shuffled).rows
     assert sorted((r.study, r.name, r.cli_args()) for r in before) == \
         sorted((r.study, r.name, r.cli_args()) for r in after)
+
+
+@pytest.mark.parametrize("study, key, entries, message", [
+    ("cor_vs_velocity", "models", [{"model": "A", "radius": 6}, {"model": "A", "radius": 6, "seed": 2}],
+     "same curve"),
+    ("temperature_sweep", "models", [{"model": "A", "radius": 6}, {"model": "A", "radius": 8}],
+     "one entry per model"),
+    ("a_vs_b", "series", [{"model": "B", "vary": {"wall_decay": [500]}},
+                          {"model": "B", "dt": 1e-3, "vary": {"wall_decay": [400]}}], "one entry per"),
+])
+def test_entries_the_analysis_could_not_tell_apart_are_refused(profiles, study, key, entries, message):
+    quick = yaml.safe_load(yaml.safe_dump(profiles["quick"]))
+    quick[study][key] = entries
+    with pytest.raises(SceneError, match=message):
+        build_sheet(quick)
+
+
+def test_compared_curves_come_from_the_sheet(profiles):
+    assert build_sheet(profiles["paper"]).compared_curves("cor_vs_velocity") == ("A R20", "B 1189")
+    quick = yaml.safe_load(yaml.safe_dump(profiles["quick"]))
+    quick["cor_vs_velocity"]["models"][0] = {"model": "A", "radius": [5, 6]}
+    assert build_sheet(quick).compared_curves("cor_vs_velocity") == ("A R5", "B 437")

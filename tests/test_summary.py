@@ -46,10 +46,10 @@ def test_a_vs_b_extrapolates_model_a_linearly_in_inverse_radius():
 def test_contact_time_summary_fits_every_radius():
     import math
 
-    rows = [{"disk_radius": float(r), "impact_velocity": v, "inverted_triangles": 0,
+    rows = [{"disk_radius": float(r), "impact_velocity": v, "plastic": 0,
              "contact_time": 1.02 * math.pi * math.sqrt(math.log(4 / v)) * (1 + 0.01 * r / 40)}
             for r in (40, 80) for v in (0.01, 0.1)]
-    rows.append({"disk_radius": 80.0, "impact_velocity": 0.2, "inverted_triangles": 2006, "contact_time": 5.3,
+    rows.append({"disk_radius": 80.0, "impact_velocity": 0.2, "plastic": 1, "contact_time": 5.3,
                  "cor": 0.5})
     result = summary.contact_time_summary(rows)
     assert result["all_radii"]["alpha"] == pytest.approx(1.02 * 1.015, rel=1e-6)
