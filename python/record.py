@@ -17,6 +17,7 @@ Record schema diskimpact.impact/2:
 """
 
 from dataclasses import asdict, dataclass, field
+import functools
 import json
 import math
 import numbers
@@ -386,14 +387,22 @@ def software_versions(extra=None):
     return versions
 
 
+# What a record's commit vouches for: the code and the inputs of a run, not the results a run
+# rewrites (a paper rerun in a checkout changes committed results, not what made them).
+SOURCE_PATHS = ("python", "modal", "analysis", "lammps_inputs", "rules", "Snakefile", "config.yaml",
+                "schemas", "pyproject.toml")
+
+
+@functools.cache
 def git_commit():
-    """The commit of the source tree, with '-dirty' if it has uncommitted changes; None outside git."""
+    """The commit of the source tree, with '-dirty' if its code or inputs (SOURCE_PATHS) have
+    uncommitted changes; None outside git. Asked once per process."""
     root = Path(__file__).resolve().parents[1]
     try:
         head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True,
                               text=True, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
-                               capture_output=True, text=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", *SOURCE_PATHS],
+                               cwd=root, capture_output=True, text=True, check=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return None
     return head + ("-dirty" if dirty else "")
