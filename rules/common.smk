@@ -1,4 +1,5 @@
 # The scene sheet and the path of every file; no physics here.
+import shlex
 import sys
 
 from diskimpact import models
@@ -10,7 +11,7 @@ PROFILE = config["profiles"][config["profile"]]
 OUT = config.get("results") or PROFILE["results"]
 
 # Every job calls the package through the Python that runs Snakemake, so nothing depends on PATH.
-PYTHON = sys.executable
+PYTHON = shlex.quote(sys.executable)
 DISKIMPACT = f"{PYTHON} -m diskimpact.cli"
 ANALYSIS = f"{PYTHON} -m diskimpact.analysis"
 # One run per core: numerical libraries must not start threads of their own.

@@ -67,7 +67,7 @@ def test_config_schema_rejects_bad_values(tmp_path):
 
 @pytest.fixture(scope="module")
 def quick_results(tmp_path_factory):
-    out = tmp_path_factory.mktemp("quick")
+    out = tmp_path_factory.mktemp("quick results")  # a space: every path in every rule must be quoted
     snakemake("-j2", "--config", "profile=quick", f"results={out}")
     return out
 
