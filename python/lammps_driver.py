@@ -5,10 +5,13 @@ in-process through the `lammps` Python module (the same deck a person runs with 
 `lmp`), and turns what the deck wrote into an ImpactResult. MODEL is the registry's entry.
 """
 
+import atexit
 import ctypes
+import functools
 import hashlib
 import importlib.metadata
 from pathlib import Path
+import shutil
 import sys
 import tempfile
 
@@ -114,13 +117,11 @@ class LatticeModel(Model):
 
     def run(self, scene, verbose=False):
         """Run one impact; raises InstabilityError or ContactNotOverError (no COR then)."""
-        disk = build_disk(scene.radius, scene.lattice_angle)
+        disk, datafile = _disk_file(scene.radius, float(scene.lattice_angle))
+        tablefile = _table_file(scene.wall_decay, scene.wall_strength, scene.table_points)
         with tempfile.TemporaryDirectory(prefix="diskimpact-A-") as scratch:
             work = Path(scratch)
             prefix = work / "impact"
-            datafile, tablefile = work / "disk.data", work / "wall.table"
-            write_disk_data(datafile, disk)
-            write_wall_table(tablefile, scene.wall_decay, scene.wall_strength, scene.table_points)
             positions, lammps_version = _run_deck(scene, datafile, tablefile, prefix, work / "log.lammps",
                                                   verbose)
             result = _read_result(work / "impact.result.txt")
@@ -132,6 +133,31 @@ class LatticeModel(Model):
 
 
 MODEL = LatticeModel()
+
+
+@functools.cache
+def _disk_file(radius, angle):
+    """(LatticeDisk, its data file): built and written once per process and disk."""
+    disk = build_disk(radius, angle)
+    path = _input_folder() / f"disk_R{radius}_rot{angle!r}.data"
+    write_disk_data(path, disk)
+    return disk, path
+
+
+@functools.cache
+def _table_file(wall_decay, wall_strength, points):
+    """The wall table file, written once per process and wall."""
+    path = _input_folder() / f"wall_a{wall_decay!r}_V{wall_strength!r}_N{points}.table"
+    write_wall_table(path, wall_decay, wall_strength, points)
+    return path
+
+
+@functools.cache
+def _input_folder():
+    """A folder for this process's deck inputs, removed when the process ends."""
+    folder = Path(tempfile.mkdtemp(prefix="diskimpact-A-inputs-"))
+    atexit.register(shutil.rmtree, folder, ignore_errors=True)
+    return folder
 
 
 def _run_deck(scene, datafile, tablefile, prefix, log, verbose):
@@ -185,7 +211,8 @@ def _impact_result(scene, disk, result, series, positions, lammps_version):
         "deck": DECK.name,
         "deck_sha256": hashlib.sha256(DECK.read_bytes()).hexdigest(),
     }
-    results = {"contact_time_lattice": lattice_contact} | plastic_measures(disk, positions)
+    tris = triangles(disk)
+    results = {"contact_time_lattice": lattice_contact} | plastic_measures(disk, positions, tris)
     units = {"rim_depth": "d0", "gap": "d0", "gap_formula": "d0", "contact_time_lattice": "sqrt(m / kappa)",
              "max_bond_strain": "1", "shape_residual": "d0", "inverted_triangles": "triangles",
              "contact_force_fraction": "of the peak force"}
@@ -206,7 +233,7 @@ def _impact_result(scene, disk, result, series, positions, lammps_version):
             "velocity": series["vcm"] / scene.impact_velocity,
             "energy": series["drift"],
         },
-        configuration=Configuration(disk.positions, positions, disk.bonds, triangles(disk), float(radius)),
+        configuration=Configuration(disk.positions, positions, disk.bonds, tris, float(radius)),
         settings=settings,
         results=results,
         units=units,

@@ -120,7 +120,7 @@ def rigid_residual(initial, final):
     return float(np.sqrt(np.mean(np.sum((q - p @ rotation.T) ** 2, axis=1))))
 
 
-def plastic_measures(disk, final_positions):
+def plastic_measures(disk, final_positions, tris=None):
     """How far the final network is from the undeformed disk.
 
     inverted_triangles  elementary triangles whose orientation flipped: a mass point went
@@ -128,8 +128,9 @@ def plastic_measures(disk, final_positions):
                         flipped triangle has the same spring energy)
     max_bond_strain     largest |r - d0| / d0 over the bonds, at the end of the run
     shape_residual      RMS distance from the initial disk after the best rigid motion, d0
+    tris: the disk's triangles(disk), if already known
     """
-    tris = triangles(disk)
+    tris = triangles(disk) if tris is None else tris
     flipped = int(np.sum(signed_areas(final_positions, tris) <= 0))
     lengths = bond_lengths(final_positions, disk.bonds)
     return {
