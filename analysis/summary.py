@@ -8,6 +8,7 @@ import numpy as np
 from diskimpact import models
 
 from .fits import contact_time_fit
+from .tables import size_of
 from .theory import gerl_zippelius_contact_time
 
 HIGH_VELOCITY = 0.1  # the seed: models A and B "almost identical" for v >= 0.1 c
@@ -32,7 +33,7 @@ def cor_summary(rows, compare=None):
     can_deform = set()
     for row in rows:
         curves[row["curve"]][row["impact_velocity"]] = row["cor"]
-        by_model[row["model"]][row["curve"]] = _size(row)
+        by_model[row["model"]][row["curve"]] = size_of(row)
         if row.get("plastic") is not None:
             can_deform.add(row["model"])
         if is_plastic(row):
@@ -60,11 +61,6 @@ def cor_summary(rows, compare=None):
             quantity = models.get(model).size_quantity
             summary[f"max_abs_{quantity}_difference"] = max(abs(low[v] - high_res[v]) for v in shared)
     return summary
-
-
-def _size(row):
-    knob = models.get(row["model"]).size_knob
-    return row.get(knob) or 0 if knob else 0
 
 
 def _radius_key(row):

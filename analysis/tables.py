@@ -46,17 +46,17 @@ class RecordTable(RecordAnalysis):
 
     def _conclude(self):
         rows = self.results["rows"]
-        rows.sort(key=lambda r: (r["model"], _size(r), r["temperature"], r["impact_velocity"], r["seed"]))
+        rows.sort(key=lambda r: (r["model"], size_of(r), r["temperature"], r["impact_velocity"], r["seed"]))
         columns = list(SHARED)
         for row in rows:
             columns += [key for key in row if key not in columns]
         self.results["columns"] = columns
 
 
-def _size(row):
+def size_of(row):
     """The value of the row's resolution knob (radius, modes), 0 for a model without one."""
     knob = models.get(row["model"]).size_knob
-    return row.get(knob) or 0 if knob else 0
+    return (row.get(knob) or 0) if knob else 0
 
 
 def write_csv(path, rows, columns=None):

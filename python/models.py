@@ -198,14 +198,11 @@ def all_models():
 
 
 def all_knobs():
-    """{knob name: Knob} over every model; models sharing a knob name share its type."""
+    """{knob name: Knob} over every model (register made sure a shared name has one type)."""
     knobs = {}
     for model in all_models():
         for knob in model.knobs:
-            known = knobs.setdefault(knob.name, knob)
-            if known.type is not knob.type:
-                raise TypeError(f"knob {knob.name} has type {knob.type.__name__} in model {model.name} "
-                                f"and {known.type.__name__} elsewhere")
+            knobs.setdefault(knob.name, knob)
     return knobs
 
 

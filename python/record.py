@@ -271,12 +271,12 @@ def series_arrays(result):
     return arrays
 
 
-def write_configuration_data(path, configuration, title, offset=(0.0, 0.0)):
+def write_configuration_data(path, configuration, title):
     """`configuration`'s final points and bonds as a LAMMPS data file (atom_style bond).
 
     The box leaves room around the disk; ids are 1-based in point order.
     """
-    positions = np.asarray(configuration.final, dtype=float) + np.asarray(offset)
+    positions = np.asarray(configuration.final, dtype=float)
     bonds = np.asarray(configuration.bonds, dtype=np.int64).reshape(-1, 2)
     write_lammps_data(path, positions, bonds, f"diskimpact {title}, {len(positions)} points",
                       configuration.radius)

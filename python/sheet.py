@@ -118,7 +118,7 @@ class Sheet:
         seen = {}
         for row in self.select(study):
             key = (self.curve(row), row.fields["velocity"], row.fields.get("temperature", 0))
-            if key in seen and seen[key] is not row:
+            if key in seen:
                 raise SceneError(f"config, study {study}: entries {seen[key].fields} and {row.fields} give "
                                  f"the same curve {key[0]!r}; make them differ in a knob, dt or wall_decay")
             seen[key] = row
