@@ -4,6 +4,8 @@
 #   snakemake -j2                              # quick profile
 #   snakemake -j2 --config profile=paper       # the paper's settings, into results/
 #   snakemake -j2 results/quick/figures/fig1_cor_vs_velocity.png   # one target
+#   snakemake -j2 calibrate                    # speed against accuracy: the table --tolerance reads
+#   snakemake -j2 verify --config profile=paper   # rerun 5 % at the paper's settings, check the tolerances
 #   snakemake --report results/report.html     # browsable report of the figures
 
 from snakemake.utils import min_version, validate
@@ -17,6 +19,8 @@ include: "rules/common.smk"
 include: "rules/models.smk"
 include: "rules/tables.smk"
 include: "rules/figures.smk"
+include: "rules/calibration.smk"
+include: "rules/verify.smk"
 
 
 rule all:

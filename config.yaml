@@ -44,36 +44,119 @@ profiles:
         - {model: B, modes: 437, dt: 1.25e-3, vary: {wall_decay: [500]}}   # a R; a stiffer wall needs a shorter step
         - {model: B, modes: 437}   # model B at its paper settings
 
-  paper:               # the seed's settings
+  paper:               # the seed's settings; time steps chosen by --tolerance from results/calibration
     results: results
     cor_vs_velocity:
+      tolerance: 1.0e-4            # figure 1 quotes CORs to 4 digits
       velocities: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.25]
       models:
         - {model: A, radius: 20}
-        - {model: B, modes: 437}
-        - {model: B, modes: 1189}
-    force_vs_compression:
+        - {model: B, modes: 437, tolerance: 1.0e-5}    # claims 1-2 quote 1e-4 differences between B's curves
+        - {model: B, modes: 1189, tolerance: 1.0e-5}
+    force_vs_compression:          # the paper's settings: two cheap runs whose whole series is the figure
       velocities: [0.01, 0.001]
       models:
         - {model: B, modes: 1189}
-    contact_time:                  # dt 4x the paper's: contact time within 5e-4 (results/bench/speed_accuracy_A)
+    contact_time:
+      tolerance: {contact_time: 1.0e-3}   # figure 3: contact times to 0.1 %, well under the 5-15 % misses it shows
       velocities: [0.005, 0.01, 0.03, 0.1, 0.2]
       models:
-        - {model: A, radius: [40, 60, 70, 80], dt: 6.4e-3}
+        - {model: A, radius: [40, 60, 70, 80]}
     temperature_sweep:
+      tolerance: 1.0e-3            # sweeps: well under the sample spread (standard errors about 1e-2)
       temperatures: [0.01, 0.02, 0.03, 0.04, 0.05]
       velocities: [0.03, 0.045, 0.06, 0.075, 0.09, 0.105, 0.12, 0.14, 0.16, 0.18, 0.2, 0.225, 0.25, 0.3]
       low_velocities: [0.002, 0.005, 0.01]
       samples: 10
-      models:                      # thermal dt 2x the paper's: T = 0 COR within 3e-5; same sample means at T = 0.03
-        - {model: A, radius: 20, thermal: {dt: 3.2e-3}}
-        - {model: B, modes: 437}
-      deformed_example: {model: A, radius: 20, temperature: 0.03, velocity: 0.22, seed: 1}   # the seed's figure 6(a)
+      models:
+        - {model: A, radius: 20}
+        - {model: B, modes: 437, tolerance: 1.0e-4}    # claim 11 quotes B's changes of 4e-4 to 9e-4
+      deformed_example: {model: A, radius: 20, temperature: 0.03, velocity: 0.22, seed: 1, tolerance: null}   # the seed's figure 6(a), at the paper's step: a hot disk is chaotic, another step is another disk
     a_vs_b:
+      tolerance: 1.0e-4            # the knob effects quoted are 1e-3 and more
       velocities: [0.01, 0.1, 0.2]
       series:
         - {model: A, vary: {radius: [10, 20, 30, 40]}}
         - {model: A, radius: 20, vary: {wall_decay: [25, 100, 400]}}   # a R = 500 (model B's), 2000, 8000
         - {model: A, radius: 20, vary: {lattice_angle: [0, 15, 30]}}   # 30: a single site at the bottom
-        - {model: B, modes: 1189, dt: 1.25e-3, vary: {wall_decay: [500, 2000]}}   # 2000: model A's a R at R = 20
+        - {model: B, modes: 1189, dt: 1.25e-3, tolerance: null, vary: {wall_decay: [500, 2000]}}   # 2000: model A's a R at R = 20; a stiffer wall needs a shorter step
         - {model: B, modes: 1189}
+
+# `snakemake -j2 verify`: rerun this share of a profile's records (drawn with this seed among
+# those whose settings --tolerance chose) at the paper's settings, in `parts` parallel jobs.
+verification: {fraction: 0.05, seed: 1, parts: 2}
+
+# Speed against accuracy, the table `--tolerance` chooses from: `snakemake -j2 calibrate`.
+# Each base is a model with its fixed settings; each ladder varies one knob through `values`
+# (with the settings in `with`) and compares every run with `reference` (the knob's converged
+# value, or settings). `tunable`: --tolerance may pick from it (a knob that names a curve, such
+# as model B's mode count, is measured, never chosen). At T > 0 only tunable ladders run, as
+# `samples` seeds against the thermal reference (the hot disk is chaotic: sample means compare).
+# `safety`: the factor between the calibrated error and the error --tolerance promises.
+calibration:
+  table: results/calibration/calibration.csv
+  safety: 2
+  bases:
+    - name: A_R20
+      scene: {model: A, radius: 20}
+      velocities: [0.001, 0.002, 0.005, 0.01, 0.03, 0.1, 0.2, 0.3]
+      thermal:
+        temperatures: [0.03, 0.05]
+        velocities: [0.002, 0.03, 0.1, 0.3]
+        samples: 3
+        reference: {dt: 3.2e-3}          # twice the paper's step (the paper profile's T > 0 runs until now)
+        values: {dt: [6.4e-3, 1.28e-2, 1.92e-2, 2.56e-2, 3.2e-2, 3.84e-2, 5.12e-2]}
+      ladders:
+        - knob: dt                        # sqrt(m/kappa); the paper: 1.6e-3
+          reference: 8.0e-4
+          values: [1.6e-3, 3.2e-3, 6.4e-3, 1.28e-2, 1.92e-2, 2.56e-2, 3.2e-2, 3.84e-2, 4.48e-2, 5.12e-2, 6.4e-2, 8.0e-2]
+          tunable: true
+        - knob: table_points              # the linear wall table against the exact exponential
+          with: {dt: 2.56e-2}
+          reference: {wall_form: lepton}
+          values: [501, 2001, 8001]
+          velocities: [0.01, 0.1, 0.3]
+    - name: B_437
+      scene: {model: B, modes: 437}
+      velocities: [0.001, 0.002, 0.005, 0.01, 0.03, 0.1, 0.2, 0.3]
+      thermal:
+        temperatures: [0.03, 0.05]
+        velocities: [0.002, 0.03, 0.1, 0.3]
+        samples: 4
+        reference: {dt: 1.25e-3, integrator: yoshida4}
+      ladders:
+        - knob: dt                        # R/c; the paper: 5e-3, Yoshida's fourth-order scheme
+          reference: 3.125e-4
+          values: [1.25e-3, 2.5e-3, 5.0e-3, 7.5e-3, 1.0e-2, 1.5e-2, 2.0e-2, 3.0e-2, 4.0e-2]
+          tunable: true
+        - knob: dt
+          with: {integrator: strang}      # second order, a third of the wall evaluations a step
+          reference: {integrator: yoshida4, dt: 3.125e-4}
+          values: [1.25e-3, 2.5e-3, 5.0e-3, 7.5e-3, 1.0e-2, 1.5e-2, 2.0e-2, 3.0e-2]
+          tunable: true
+        - knob: dt
+          with: {integrator: rk4}         # the non-symplectic baseline
+          reference: {integrator: yoshida4, dt: 3.125e-4}
+          values: [1.25e-3, 2.5e-3, 5.0e-3, 7.5e-3, 1.0e-2, 1.5e-2, 2.0e-2]
+          tunable: true
+        - knob: quadrature_spacing        # rad; the default at 437 modes: 4.5e-3
+          reference: 1.1e-3
+          values: [2.2e-3, 4.5e-3, 9.0e-3, 1.8e-2]
+          velocities: [0.01, 0.1, 0.3]
+        - knob: modes                     # against the paper's larger set
+          reference: 1189
+          values: [100, 200, 437]
+          velocities: [0.01, 0.1, 0.3]
+    - name: B_1189
+      scene: {model: B, modes: 1189}
+      velocities: [0.001, 0.002, 0.005, 0.01, 0.03, 0.1, 0.2, 0.3]
+      ladders:
+        - knob: dt
+          reference: 6.25e-4
+          values: [1.25e-3, 2.5e-3, 5.0e-3, 7.5e-3, 1.0e-2, 1.5e-2, 2.0e-2]
+          tunable: true
+        - knob: dt
+          with: {integrator: strang}
+          reference: {integrator: yoshida4, dt: 6.25e-4}
+          values: [1.25e-3, 2.5e-3, 5.0e-3, 7.5e-3, 1.0e-2, 1.5e-2]
+          tunable: true

@@ -12,6 +12,7 @@
     figure5 CRITICAL.csv CRITICAL.json OUT.png
     figure6 RECORD.json OUT.png             (a record with its .npz and .final.data beside it)
     figure7 A_VS_B.csv OUT.png
+    calibration TABLE.csv OUTDIR            figures 8 and 9 (PNG and PDF), stability.csv, speedup.csv
 """
 
 import argparse
@@ -19,7 +20,7 @@ import json
 from pathlib import Path
 import sys
 
-from . import figures, series, summary, tables, temperature, theory
+from . import calibration, figures, series, summary, tables, temperature, theory
 from .fits import contact_time_fit
 
 
@@ -135,6 +136,10 @@ def _figure7(args):
     figures.figure_a_vs_b(tables.read_csv(args.table), args.out)
 
 
+def _calibration(args):
+    calibration.write_outputs(args.table, args.outdir)
+
+
 def build_parser():
     parser = argparse.ArgumentParser(prog="python -m diskimpact.analysis", description=__doc__)
     commands = parser.add_subparsers(dest="command", required=True)
@@ -161,6 +166,10 @@ def build_parser():
     p.add_argument("--high", nargs="+", type=float, required=True, help="velocities for v_cr")
     p.add_argument("--low", nargs="+", type=float, required=True, help="velocities for COR > 1")
     p.set_defaults(func=_critical)
+    p = commands.add_parser("calibration")
+    p.add_argument("table", type=Path)
+    p.add_argument("outdir", type=Path)
+    p.set_defaults(func=_calibration)
     for name, func, inputs in (("figure1", _figure1, ["table"]), ("figure2", _figure2, ["table"]),
                                ("figure3", _figure3, ["table", "theory"]),
                                ("figure4", _figure4, ["sweep", "critical"]),

@@ -46,8 +46,8 @@ class ForceCompression(RecordAnalysis):
         qs_force = np.interp(time - time[0], quasistatic.time, quasistatic.force, right=0.0)
         for k in range(len(time)):
             self.results["rows"].append({
-                "model": record.model, "curve": spec.curve_label(record.params),
-                "label": spec.legend_label(record.params), "impact_velocity": velocity, "cor": record.cor,
+                "model": record.model, "curve": spec.curve_label(record.curve_params),
+                "label": spec.legend_label(record.curve_params), "impact_velocity": velocity, "cor": record.cor,
                 "time": time[k], "compression": compression[k], "indentation": indentation[k],
                 "force": force[k],
                 "hertz_force": hertz[k], "quasistatic_force": qs_force[k], "quasistatic_damping": damping,

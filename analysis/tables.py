@@ -28,8 +28,8 @@ class RecordTable(RecordAnalysis):
 
     def _single_record(self, record, path):
         spec = models.get(record.model)
-        row = {"model": record.model, "curve": spec.curve_label(record.params),
-               "label": spec.legend_label(record.params)}
+        row = {"model": record.model, "curve": spec.curve_label(record.curve_params),
+               "label": spec.legend_label(record.curve_params)}
         row.update({name: record.params[name] for name in SHARED[3:]})
         row.update({knob.name: record.params.get(knob.name) for knob in spec.knobs})
         row.update({name: getattr(record, name) for name in MEASURES})
@@ -37,6 +37,8 @@ class RecordTable(RecordAnalysis):
         row["temperature_points"] = record.settings.get("temperature_points")
         plastic = spec.plastic(record.details)
         row["plastic"] = None if plastic is None else int(plastic)
+        row["tolerance"] = record.tolerance_text
+        row["predicted_error"] = (record.tolerance or {}).get("predicted_error")
         clash = sorted(set(record.details) & set(row))
         if clash:
             raise ValueError(f"{path}: model {record.model}'s result {clash[0]!r} has the name of a shared column")

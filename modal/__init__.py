@@ -4,7 +4,7 @@
 
 model.py (the registry entry: knobs, defaults; light to import), impact.py (one run),
 modes.py (the free modes of the disk), rim.py (rim height and wall quadrature),
-hamiltonian.py (energy and forces), integrate.py (fourth-order symplectic steps),
+hamiltonian.py (energy and forces), integrate.py (symplectic and RK4 steps, the loop),
 thermal.py (equipartition initial state). Units: R = 1, c = sqrt(Y/rho) = 1 with
 rho = Y = 1 (M = pi, energies in Y R^2, forces in Y R, per unit thickness).
 

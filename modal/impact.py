@@ -31,7 +31,7 @@ def run_modal_impact(scene, verbose=False, table=None):
     margin = roughness if scene.temperature > 0 else 0.0
     system, trajectory, start_height, restarts = _run_widening_window(
         scene, table, q0, p0, stop_energy, half_width, scene.quadrature_spacing,
-        scene.integrator_order, margin)
+        scene.integrator, margin)
     if verbose:
         print(f"model B: {len(table)} modes, {trajectory.steps} steps, window {restarts} restarts",
               file=sys.stderr)
@@ -39,7 +39,7 @@ def run_modal_impact(scene, verbose=False, table=None):
                           restarts, q0)
 
 
-def _run_widening_window(scene, table, q0, p0, stop_energy, half_width, spacing, order, margin):
+def _run_widening_window(scene, table, q0, p0, stop_energy, half_width, spacing, integrator, margin):
     """Integrate the impact; redo it on a wider window while the window's ends carry more
     than rim.EDGE_TOLERANCE of the wall integral (at pi/2 the window is the whole lower rim,
     the model's own integral). Returns (system, trajectory, start height, restarts).
@@ -56,8 +56,8 @@ def _run_widening_window(scene, table, q0, p0, stop_energy, half_width, spacing,
         with _one_blas_thread():
             trajectory = integrate.run_impact_dynamics(
                 system, state, scene.dt, stop_energy, sample_every=scene.sample_every,
-                max_steps=scene.max_steps, drift_bound=scene.energy_drift_bound, order=order,
-                return_height=start_height if margin > 0 else None)
+                max_steps=scene.max_steps, drift_bound=scene.energy_drift_bound,
+                integrator=integrator, return_height=start_height if margin > 0 else None)
         if (trajectory.max_edge_share <= rim.EDGE_TOLERANCE
                 or system.quadrature.half_width >= math.pi / 2):
             return system, trajectory, start_height, restarts
@@ -108,7 +108,7 @@ def _impact_result(scene, table, selection, system, trajectory, start_height, es
         "window_restarts": restarts,
         "window_edge_share": trajectory.max_edge_share,
         "compression_estimate": estimate,
-        "integrator": INTEGRATORS[scene.integrator_order],
+        "integrator": INTEGRATORS[scene.integrator],
         "thermal_energy_per_mode": thermal.thermal_energy(scene.temperature, system.mass),
         "model_a_points": thermal.MODEL_A_POINTS,
         "temperature_points": thermal.MODEL_A_POINTS,

@@ -1,4 +1,4 @@
-"""Fourth-order symplectic integration of model B, as small pure steps and a driver.
+"""Integration of model B (fourth-order symplectic by default), as small pure steps and a driver.
 
 Splitting: H = H_free + V, with H_free = p0^2/(2M) + sum (P^2/(2 M_m) + M_m omega^2 Q^2/2)
 (free flight and free vibration, advanced exactly: a rotation per mode) and V the wall
@@ -13,12 +13,15 @@ the energy error after an impact is what the contact left behind.
 The pieces: free_flow and kick (the two exact flows), strang_step and composition_step (the
 reference composition), make_step (the same kick and free_flow with adjacent kicks merged and
 the rotations precomputed: three wall-force evaluations a step, the last of a step being the
-first of the next), run_until (the driver), its stop rule contact_over and its observers:
-callables observer(index, state, wall, last), here the observe methods of Every, Sampler,
-EnergyGuard, Extremes and StepBudget (a bound method is cheaper to call than __call__).
-Only make_step's and composition_step's wall_forces argument knows how the rim meets the
-wall: any system with omega, modal_mass and mass and any wall_forces(y0, q, system) ->
-(V, -dV/dy0, -dV/dQ, edge share) runs through the same loop. run_impact_dynamics composes
+first of the next), make_rk4_step (the non-symplectic baseline: classical Runge-Kutta on
+the whole H, equations_of_motion, harmonic forces included, so omega_max dt <= 2 sqrt(2);
+four wall-force evaluations a step), STEPPERS (model B's integrator knob: "yoshida4", the
+default, "strang" and "rk4"; make_integrator_step looks one up), run_until (the driver), its
+stop rule contact_over and its observers: callables observer(index, state, wall, last), here
+the observe methods of Every, Sampler, EnergyGuard, Extremes and StepBudget (a bound method
+is cheaper to call than __call__). Only the steppers' wall_forces argument knows how the rim
+meets the wall: any system with omega, modal_mass and mass and any wall_forces(y0, q, system)
+-> (V, -dV/dy0, -dV/dQ, edge share) runs through the same loop. run_impact_dynamics composes
 them for model B.
 """
 
@@ -36,7 +39,8 @@ from .hamiltonian import (State, internal_energy, rim_height, rim_indentation, t
 _CBRT2 = 2.0 ** (1.0 / 3.0)
 YOSHIDA4 = (1.0 / (2.0 - _CBRT2), -_CBRT2 / (2.0 - _CBRT2), 1.0 / (2.0 - _CBRT2))
 STRANG = (1.0,)
-SCHEMES = {4: YOSHIDA4, 2: STRANG}
+SCHEMES = {"yoshida4": YOSHIDA4, "strang": STRANG}  # integrator name -> composition weights
+RK4_STABILITY = 2.0 * math.sqrt(2.0)  # largest omega dt at which RK4 keeps an oscillator bounded
 SERIES = ("time", "y0", "p0", "force", "wall_energy", "energy", "indentation", "rim_gap")
 # State((y0, p0, q, p)) without the NamedTuple's Python-level __new__: a third cheaper, and the
 # loop makes seven a step
@@ -101,21 +105,20 @@ def composition_step(state, dt, system, weights=YOSHIDA4, wall_forces=wall_force
     return state
 
 
-def stage_lengths(dt, order):
-    """(kick lengths, drift lengths) of one step of the composition scheme of `order`."""
-    weights = SCHEMES[order]
+def stage_lengths(dt, weights):
+    """(kick lengths, drift lengths) of one step of the composition of Strang steps `weights`."""
     kicks = [0.5 * weights[0]] + [0.5 * (a + b) for a, b in zip(weights, weights[1:])] + [0.5 * weights[-1]]
     return [k * dt for k in kicks], [w * dt for w in weights]
 
 
-def make_step(system, dt, order=4, wall_forces=wall_forces):
-    """composition_step of `order` over dt as step(state, wall) -> (state after dt, its wall).
+def make_step(system, dt, weights=YOSHIDA4, wall_forces=wall_forces):
+    """composition_step of `weights` over dt as step(state, wall) -> (state after dt, its wall).
 
     wall is wall_forces at `state`; passing it on saves one wall-force evaluation a step.
     The same kick and free_flow as composition_step, with adjacent half kicks merged and the
     free rotations computed once: a step agrees with composition_step to round-off.
     """
-    kick_lengths, drift_lengths = stage_lengths(dt, order)
+    kick_lengths, drift_lengths = stage_lengths(dt, weights)
     rotations = [free_rotation(system, tau) for tau in drift_lengths]
     stages = list(zip(kick_lengths, drift_lengths, rotations))
     last_kick = kick_lengths[-1]
@@ -127,6 +130,68 @@ def make_step(system, dt, order=4, wall_forces=wall_forces):
         return kick(state, last_kick, wall), wall
 
     return step
+
+
+def equations_of_motion(state, wall, system):
+    """dstate/dt of the whole Hamiltonian H at `state` as a State (pure); wall: wall_forces there.
+
+    dy0/dt = p0 / M, dp0/dt = -dV/dy0, dQ/dt = P / M_m, dP/dt = -M_m omega^2 Q - dV/dQ.
+    """
+    _, force_y, force_q, _ = wall
+    force = system.modal_mass * system.omega**2 * state.q  # a new array, updated in place
+    np.subtract(force_q, force, out=force)
+    return _new_state((state.p0 / system.mass, force_y, state.p / system.modal_mass, force))
+
+
+def _advance(state, tau, rate):
+    """state + tau * rate, component by component (a new State)."""
+    return _new_state((state.y0 + tau * rate.y0, state.p0 + tau * rate.p0,
+                       state.q + tau * rate.q, state.p + tau * rate.p))
+
+
+def make_rk4_step(system, dt, wall_forces=wall_forces):
+    """Classical 4th-order Runge-Kutta on the whole H (modes and wall alike) as
+    step(state, wall) -> (state after dt, its wall), the signature of make_step.
+
+    The non-symplectic baseline: no exact free flow, so the harmonic modes bound the step,
+    omega_max dt <= 2 sqrt(2) (the imaginary-axis reach of RK4's stability region); a dt past
+    that raises InstabilityError here, one that is only past the wall's limit is caught by
+    the run's EnergyGuard. Four wall-force evaluations a step: three stages and the end.
+    """
+    omega_max = float(np.max(system.omega)) if len(system.omega) else 0.0
+    if not omega_max * dt <= RK4_STABILITY:
+        raise InstabilityError(f"rk4: dt = {dt:g} R/c is past the stability limit of the fastest "
+                               f"mode, omega_max dt = {omega_max * dt:.4g} > 2 sqrt(2) "
+                               f"(omega_max = {omega_max:.4g} c/R): the run would go unstable")
+    half, sixth = 0.5 * dt, dt / 6.0
+
+    def step(state, wall):
+        k1 = equations_of_motion(state, wall, system)
+        middle = _advance(state, half, k1)
+        k2 = equations_of_motion(middle, wall_forces(middle.y0, middle.q, system), system)
+        middle = _advance(state, half, k2)
+        k3 = equations_of_motion(middle, wall_forces(middle.y0, middle.q, system), system)
+        end = _advance(state, dt, k3)
+        k4 = equations_of_motion(end, wall_forces(end.y0, end.q, system), system)
+        state = _new_state(tuple(x + sixth * (a + 2.0 * (b + c) + d)
+                                 for x, a, b, c, d in zip(state, k1, k2, k3, k4)))
+        return state, wall_forces(state.y0, state.q, system)
+
+    return step
+
+
+# integrator name (model B's knob) -> make(system, dt, wall_forces=...) -> step(state, wall)
+STEPPERS = {**{name: functools.partial(make_step, weights=weights) for name, weights in SCHEMES.items()},
+            "rk4": make_rk4_step}
+
+
+def make_integrator_step(integrator, system, dt, wall_forces=wall_forces):
+    """The step of the integrator called `integrator` (a key of STEPPERS) over dt."""
+    try:
+        make = STEPPERS[integrator]
+    except KeyError:
+        raise ValueError(f"integrator must be one of {', '.join(STEPPERS)}, got {integrator!r}") from None
+    return make(system, dt, wall_forces=wall_forces)
 
 
 def run_until(state, wall, step, until, observers=()):
@@ -286,7 +351,7 @@ class Trajectory:
 
 
 def run_impact_dynamics(system, state, dt, stop_energy, sample_every=10, max_steps=10**7,
-                        drift_bound=1e-3, order=4, return_height=None):
+                        drift_bound=1e-3, integrator="yoshida4", return_height=None):
     """Integrate from `state` until contact is over; return a Trajectory.
 
     Contact is over when the centre of mass moves away (p0 > 0), the wall energy is back
@@ -294,7 +359,8 @@ def run_impact_dynamics(system, state, dt, stop_energy, sample_every=10, max_ste
     thermal rim can leave the wall and touch it again while the disk is still slow). Every
     `sample_every` steps (and at the end) the series get a sample and the energy is checked:
     a non-finite value or |H - H0| / H0 > drift_bound raises InstabilityError; running past
-    max_steps raises ContactNotOverError. The steps are make_step's, driven by run_until.
+    max_steps raises ContactNotOverError. The steps are those of `integrator` (a key of
+    STEPPERS), driven by run_until.
     """
     state = State(float(state.y0), float(state.p0), np.asarray(state.q, dtype=float),
                   np.asarray(state.p, dtype=float))
@@ -305,7 +371,7 @@ def run_impact_dynamics(system, state, dt, stop_energy, sample_every=10, max_ste
     extremes = Extremes()
     sampled = Every(sample_every, (guard.observe, sampler.observe))
     observers = (sampled.observe, extremes.observe, StepBudget(max_steps, dt).observe)
-    step = make_step(system, dt, order, wall_forces)
+    step = make_integrator_step(integrator, system, dt, wall_forces)
     with np.errstate(over="ignore", invalid="ignore"):  # the guard reports a blow-up
         steps, final, _ = run_until(state, wall, step, contact_over(stop_energy, return_height),
                                     observers)

@@ -1,10 +1,15 @@
 """Model B's entry in the model registry: its knobs, defaults and units (light to import)."""
 
 from .. import defaults
-from ..models import Knob, Model, SceneError
+from ..models import Knob, Model
 
-INTEGRATORS = {4: "Yoshida 4th-order composition of Strang splitting (exact free modes, wall kicks)",
-               2: "Strang splitting, 2nd order (exact free modes, wall kicks)"}
+# integrator knob value -> the description a record keeps (integrate.STEPPERS builds each)
+INTEGRATORS = {
+    "yoshida4": "Yoshida 4th-order composition of Strang splitting (exact free modes, wall kicks)",
+    "strang": "Strang splitting, 2nd order (exact free modes, wall kicks)",
+    "rk4": "classical 4th-order Runge-Kutta on the whole Hamiltonian (not symplectic: modes and "
+           "wall alike; stable for omega_max dt <= 2 sqrt(2))",
+}
 MAX_MODES = 20_000   # a dense mode table beyond this is more memory than any scene needs
 
 
@@ -22,8 +27,10 @@ class ModalModel(Model):
         Knob("modes", defaults.MODAL_MODES, "modes",
              "437 or 1189: the paper's (n, kR <= 30) or (n, kR <= 50) boxes; another N: the N lowest",
              int, minimum=1, maximum=MAX_MODES),
-        Knob("integrator_order", 4, "", "4: Yoshida composition, 2: Strang splitting", int,
-             minimum=2, maximum=4),
+        Knob("integrator", "yoshida4", "",
+             "yoshida4: 4th-order symplectic composition, strang: 2nd-order splitting, "
+             "rk4: classical Runge-Kutta (non-symplectic baseline)", str,
+             choices=tuple(INTEGRATORS)),
         Knob("quadrature_spacing", None, "rad",
              "rim quadrature spacing; None: min(0.1/sqrt(a R), pi/(8 (n_max+2)))", float,
              minimum=1e-6, maximum=1.0, optional=True),
@@ -34,13 +41,11 @@ class ModalModel(Model):
     def wall_strength_unit(self):
         return "Y R^2 per radian of rim"
 
+    def work(self, record):
+        return record.settings["mode_count"], "mode-steps"
+
     def legend_label(self, params):
         return f"{self.label}, {params['modes']} modes"
-
-    def validate(self, scene):
-        if scene.integrator_order not in INTEGRATORS:
-            raise SceneError(f"integrator_order (model B) must be one of {sorted(INTEGRATORS)}, "
-                             f"got {scene.integrator_order!r}")
 
     def run(self, scene, verbose=False, table=None):
         """Run one impact; table (a modes.ModeTable) replaces the one scene.modes selects.

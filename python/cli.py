@@ -2,7 +2,7 @@
 
     diskimpact models                            # the registered models, their knobs and units
     diskimpact impact --model A --radius 20 --velocity 0.1 [--temperature T] [--seed S]
-                      [--dt DT] [--tag KEY=VALUE] [--out FILE]
+                      [--dt DT | --tolerance TOL] [--tag KEY=VALUE] [--out FILE]
     diskimpact sweep --model A --velocity 0.1 --temperature 0.03 --seeds 1-10 \
                      --out 'runs/v0.1_s{seed}.json'   # several samples in one process
     diskimpact prepare --radius 40 --dir DIR     # data file and wall table for the deck
@@ -66,6 +66,14 @@ def _add_scene_arguments(parser):
                         help="time step in the model's time unit (default: the model's paper value)")
     parser.add_argument("--wall-decay", type=float, default=None,
                         help="wall decay rate a in 1/(model length unit) (default: the paper's)")
+    parser.add_argument("--tolerance", default=None, metavar="[MEASURE=]ERROR",
+                        help="choose the cheapest calibrated settings (time step, integrator) whose "
+                             "predicted error stays under ERROR: the COR's absolute error, or "
+                             "contact_time=ERROR / max_force=ERROR (relative); outside the "
+                             "calibrated range the paper's settings, said on stderr")
+    parser.add_argument("--calibration", type=Path, default=None, metavar="FILE",
+                        help="the calibration table --tolerance reads (default: "
+                             "results/calibration/calibration.csv, made by `snakemake calibrate`)")
     parser.add_argument("--tag", action="append", default=[], type=_tag, metavar="KEY=VALUE",
                         help="label kept in the record (the workflow: study, knob, value)")
     parser.add_argument("--verbose", action="store_true", help="show the run's progress on stderr")
@@ -109,10 +117,21 @@ def _seed_list(text):
 
 
 def _scene(args, seed):
+    """(Scene, Choice or None): the scene the arguments describe, with the settings
+    --tolerance chose for it."""
     knobs = {name[len("knob_"):]: value for name, value in vars(args).items()
              if name.startswith("knob_") and value is not None}
-    return Scene(model=args.model, impact_velocity=args.velocity, temperature=args.temperature,
-                 seed=seed, dt=args.dt, wall_decay=args.wall_decay, **knobs)
+    scene = Scene(model=args.model, impact_velocity=args.velocity, temperature=args.temperature,
+                  seed=seed, dt=args.dt, wall_decay=args.wall_decay, **knobs)
+    if args.tolerance is None:
+        if args.calibration is not None:
+            raise SceneError("--calibration is read by --tolerance only")
+        return scene, None
+    from . import tolerance
+
+    explicit = set(knobs) | ({"dt"} if args.dt is not None else set())
+    return tolerance.apply(scene, args.tolerance, explicit, args.calibration or tolerance.DEFAULT_TABLE,
+                           warn=seed == getattr(args, "first_seed", seed))
 
 
 def main(argv=None):
@@ -135,11 +154,11 @@ def main(argv=None):
 
 
 def _impact(args):
-    scene = _scene(args, args.seed)
+    scene, choice = _scene(args, args.seed)
     out = args.out
     if out is not None and (out.is_dir() or out.suffix != ".json"):
         raise SceneError(f"--out must be a file path ending in .json, got {out}")
-    record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose)
+    record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, choice=choice)
     print(record.to_json())
     return 0
 
@@ -147,10 +166,11 @@ def _impact(args):
 def _sweep(args):
     if "{seed}" not in args.out or not args.out.endswith(".json"):
         raise SceneError(f"--out must contain {{seed}} and end in .json, got {args.out!r}")
+    args.first_seed = args.seeds[0]
     scenes = [_scene(args, seed) for seed in args.seeds]  # all validated before any run
-    for number, scene in enumerate(scenes, 1):
+    for number, (scene, choice) in enumerate(scenes, 1):
         out = Path(args.out.replace("{seed}", str(scene.seed)))
-        record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose)
+        record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, choice=choice)
         print(json.dumps({"seed": scene.seed, "cor": record.cor, "record": str(out)}))
         print(f"[{number}/{len(scenes)}] seed {scene.seed}: COR {record.cor:.6f} "
               f"({record.wall_seconds:.1f} s)", file=sys.stderr)

@@ -108,6 +108,18 @@ class LatticeModel(Model):
     def curve_label(self, params):
         return f"{self.name} R{params['radius']}" + self._non_default(params)
 
+    def calibration_covers(self, name, calibrated, value):
+        """A time step calibrated at radius R holds for larger disks: its error comes from the
+        bond and wall frequencies, which do not depend on R, while a larger disk's contact lasts
+        more steps of the same size, each a smaller share of it (the verification rule checks
+        the figure 3 disks at R = 40 ... 80)."""
+        if name == "radius":
+            return value >= calibrated
+        return super().calibration_covers(name, calibrated, value)
+
+    def work(self, record):
+        return record.settings["n_points"], "point-steps"
+
     def plastic(self, results):
         """Inverted lattice triangles: a point went through the opposite bond."""
         return results["inverted_triangles"] > 0

@@ -134,6 +134,18 @@ class Model:
         return "".join(f" {name}={params[name]:g}" if isinstance(params[name], float) else f" {name}={params[name]}"
                        for name, default in defaults_.items() if name in params and params[name] != default)
 
+    def calibration_covers(self, name, calibrated, value):
+        """Whether a calibration made with setting `name` = `calibrated` holds for `value`.
+        Default: only the same value (numbers equal to 1e-12)."""
+        if is_number(calibrated) and is_number(value):
+            return abs(calibrated - value) <= 1e-12 * max(abs(calibrated), abs(value), 1e-300)
+        return calibrated == value
+
+    def work(self, record):
+        """(count, unit) of the work per time step of a run: steps x count is its cost in the
+        calibration (points for a lattice, modes for a modal model). Default: (1, 'steps')."""
+        return 1, "steps"
+
     def plastic(self, results):
         """Whether a run's own results show plastic deformation; None for a model that cannot
         deform plastically (a continuum of linear elasticity). Default: None."""

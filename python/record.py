@@ -13,7 +13,8 @@ Record schema diskimpact.impact/2:
     study, knob and value the workflow ran it for), the shared measures (cor, contact_time,
     max_compression, max_force, energy_drift, energy_drift_max, steps, wall_seconds) with
     their units in `units`, specific = {model: {settings, results, units}}, versions, commit,
-    outputs (file names beside the record).
+    outputs (file names beside the record), tolerance (null, or what --tolerance chose: the
+    measure and bound, the settings, the predicted error, the calibration table and its sha256).
 """
 
 from dataclasses import asdict, dataclass, field
@@ -127,9 +128,28 @@ class ImpactRecord(Measures):
     specific: dict
     versions: dict
     commit: str | None
+    tolerance: dict | None = None
     outputs: dict = field(default_factory=dict)
     units: dict = field(default_factory=lambda: dict(RECORD_UNITS))
     schema: str = SCHEMA
+
+    @property
+    def curve_params(self):
+        """params with the settings --tolerance chose put back to the model's defaults (what
+        the scene asked for): the records of one curve share one label whatever each run's
+        time step was."""
+        if not self.tolerance or not self.tolerance.get("settings"):
+            return self.params
+        spec = models.get(self.model)
+        defaults = {"dt": spec.default_dt, **{k.name: k.default for k in spec.knobs}}
+        return self.params | {name: defaults[name] for name in self.tolerance["settings"] if name in defaults}
+
+    @property
+    def tolerance_text(self):
+        """'cor=0.001' if --tolerance chose this run's settings, else ''."""
+        if not self.tolerance:
+            return ""
+        return f"{self.tolerance['measure']}={self.tolerance['tolerance']:g}"
 
     @property
     def settings(self):
@@ -192,8 +212,9 @@ def _finite_real(value):
     return isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
 
 
-def build_record(scene, result, wall_seconds, tags=None):
-    """The record of `result`, a run of `scene`; tags (str -> str/number) from the workflow."""
+def build_record(scene, result, wall_seconds, tags=None, tolerance=None):
+    """The record of `result`, a run of `scene`; tags (str -> str/number) from the workflow;
+    tolerance: what --tolerance chose (diskimpact.tolerance.Choice.to_dict()), or None."""
     check_result(scene, result)
     spec = scene.spec
     return ImpactRecord(
@@ -210,6 +231,7 @@ def build_record(scene, result, wall_seconds, tags=None):
                               "units": dict(result.units)}},
         versions=software_versions(result.versions),
         commit=git_commit(),
+        tolerance=tolerance,
     )
 
 
@@ -313,7 +335,7 @@ def write_lammps_data(path, positions, bonds, header, radius):
     Path(path).write_text("\n".join(lines) + "\n")
 
 
-REQUIRED_KEYS = tuple(f.name for f in ImpactRecord.__dataclass_fields__.values() if f.name != "schema")
+REQUIRED_KEYS = tuple(f.name for f in ImpactRecord.__dataclass_fields__.values() if f.name not in ("schema", "tolerance"))
 
 
 def load_record(path):

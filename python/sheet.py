@@ -10,6 +10,7 @@ Every row's scene is built (and so checked against the model registry) when the 
 from dataclasses import dataclass, field
 import itertools
 import json
+from pathlib import Path
 import shlex
 
 from . import models
@@ -35,6 +36,7 @@ class Row:
     fields: dict
     tags: dict
     seeds: tuple | None = None
+    tolerance: str | None = None   # what --tolerance gets ("cor=0.001"), None: the fields' settings
 
     @property
     def model(self):
@@ -47,8 +49,9 @@ class Row:
             values["seed"] = seed
         return Scene(**values)
 
-    def cli_args(self):
-        """The `diskimpact impact|sweep` arguments (shell-quoted) that run this row."""
+    def cli_args(self, calibration=None):
+        """The `diskimpact impact|sweep` arguments (shell-quoted) that run this row;
+        calibration: the table --tolerance reads (the workflow's)."""
         knobs = models.all_knobs()
         words = ["--model", self.model]
         for key, value in sorted(self.fields.items()):
@@ -57,6 +60,10 @@ class Row:
             words += [FIELD_FLAGS.get(key) or knobs[key].option, repr(value) if isinstance(value, float) else str(value)]
         if self.seeds is not None:
             words += ["--seeds", ",".join(str(s) for s in self.seeds)]
+        if self.tolerance is not None:
+            words += ["--tolerance", self.tolerance]
+            if calibration is not None:
+                words += ["--calibration", str(calibration)]
         for key, value in sorted(self.tags.items()):
             words += ["--tag", f"{key}={_tag_text(value)}"]
         return shlex.join(words)
@@ -75,6 +82,7 @@ def _tag_text(value):
 @dataclass
 class Sheet:
     rows: list = field(default_factory=list)
+    calibration: object = None   # the table --tolerance reads; checked when it exists
 
     def add(self, row):
         for other in self.rows:
@@ -94,6 +102,12 @@ class Sheet:
             if unknown:
                 raise SceneError(f"{unknown[0]!r} is a scene field the workflow does not set "
                                  f"(it sets {', '.join(FIELD_FLAGS)} and the model's knobs)")
+            if row.tolerance is not None and self.calibration is not None and Path(self.calibration).exists():
+                from . import tolerance
+
+                explicit = set(row.fields) - {"model", "velocity", "temperature", "seed"}
+                tolerance.apply(row.scene(row.seeds[0] if row.seeds else None), row.tolerance, explicit,
+                                self.calibration, warn=False)
         except SceneError as error:
             raise SceneError(f"config, study {row.study}, entry {row.fields}: {error}") from None
 
@@ -143,26 +157,42 @@ def row_name(fields, seeds=None):
 
 def expand(entry):
     """One entry -> a dict per combination of its list values (in the entry's order)."""
-    plain = {k: v for k, v in entry.items() if k not in ("vary", "thermal")}
+    plain = {k: v for k, v in entry.items() if k not in ("vary", "thermal", "tolerance")}
     keys = list(plain)
     choices = [v if isinstance(v, list) else [v] for v in plain.values()]
     return [dict(zip(keys, combo)) for combo in itertools.product(*choices)]
 
 
-def _impact(sheet, study, fields, tags):
-    sheet.add(Row(study, row_name(fields), fields, {"study": study, **tags}))
+def tolerance_text(value):
+    """A config tolerance (a number: the COR's error, or {measure: error}) as --tolerance reads it."""
+    if value is None:
+        return None
+    if isinstance(value, dict):
+        (measure, error), = value.items()
+        return f"{measure}={error!r}"
+    return f"cor={value!r}"
 
 
-def build_sheet(profile):
-    """The Sheet of one profile of config.yaml."""
-    sheet = Sheet()
+def _tolerance(section, entry):
+    """An entry's own `tolerance` (null: none) or else its study's."""
+    return tolerance_text(entry["tolerance"] if "tolerance" in entry else section.get("tolerance"))
+
+
+def _impact(sheet, study, fields, tags, tolerance=None):
+    sheet.add(Row(study, row_name(fields), fields, {"study": study, **tags}, tolerance=tolerance))
+
+
+def build_sheet(profile, calibration=None):
+    """The Sheet of one profile of config.yaml; calibration: the table --tolerance reads
+    (each row with a tolerance is checked against it, when it exists)."""
+    sheet = Sheet(calibration=calibration)
     simple = (("cor_vs_velocity", "models"), ("force_vs_compression", "models"), ("contact_time", "models"))
     for study, key in simple:
         section = profile[study]
         for entry in section[key]:
             for fields in expand(entry):
                 for v in section["velocities"]:
-                    _impact(sheet, study, fields | {"velocity": v}, {})
+                    _impact(sheet, study, fields | {"velocity": v}, {}, _tolerance(section, entry))
         sheet.require_distinct_curves(study)
     _temperature_sweep(sheet, profile["temperature_sweep"])
     _a_vs_b(sheet, profile["a_vs_b"])
@@ -181,15 +211,20 @@ def _temperature_sweep(sheet, sweep):
     seeds = tuple(range(1, sweep["samples"] + 1))
     velocities = sorted(set(sweep["velocities"]) | set(sweep["low_velocities"]))
     for entry in sweep["models"]:
+        tolerance = _tolerance(sweep, entry)
+        thermal = dict(entry.get("thermal", {}))
+        thermal_tolerance = tolerance_text(thermal.pop("tolerance")) if "tolerance" in thermal else tolerance
         for fields in expand(entry):
             for v in velocities:
-                _impact(sheet, "temperature_sweep", fields | {"velocity": v}, {"role": "reference"})
+                _impact(sheet, "temperature_sweep", fields | {"velocity": v}, {"role": "reference"}, tolerance)
                 for t in sweep["temperatures"]:
-                    group = fields | entry.get("thermal", {}) | {"temperature": t, "velocity": v}
+                    group = fields | thermal | {"temperature": t, "velocity": v}
                     sheet.add(Row("temperature_sweep", row_name(group, seeds), group,
-                                  {"study": "temperature_sweep", "role": "sample"}, seeds))
+                                  {"study": "temperature_sweep", "role": "sample"}, seeds, thermal_tolerance))
     example = dict(sweep["deformed_example"])
-    _impact(sheet, "deformed_example", example, {})
+    tolerance = _tolerance(sweep, example)
+    example.pop("tolerance", None)
+    _impact(sheet, "deformed_example", example, {}, tolerance)
 
 
 def _a_vs_b(sheet, study):
@@ -203,4 +238,5 @@ def _a_vs_b(sheet, study):
                 changed = fields if knob == "none" else fields | {knob: value}
                 for v in study["velocities"]:
                     _impact(sheet, "a_vs_b", changed | {"velocity": v},
-                            {"series": number, "knob": knob, "value": "" if value is None else value})
+                            {"series": number, "knob": knob, "value": "" if value is None else value},
+                            _tolerance(study, entry))

@@ -1,4 +1,5 @@
 # The scene sheet and the path of every file; no physics here.
+from pathlib import Path
 import shlex
 import sys
 
@@ -17,8 +18,12 @@ ANALYSIS = f"{PYTHON} -m diskimpact.analysis"
 # One run per core: numerical libraries must not start threads of their own.
 shell.prefix("export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1; ")
 
+# The table --tolerance chooses from (rules/calibration.smk makes it).
+CALIBRATION = config.get("calibration")
+CALIBRATION_TABLE = CALIBRATION["table"] if CALIBRATION else None
+
 # One row per impact or per sample group, every scene checked against the model registry.
-SHEET = build_sheet(PROFILE)
+SHEET = build_sheet(PROFILE, CALIBRATION_TABLE)
 SEEDS = list(range(1, PROFILE["temperature_sweep"]["samples"] + 1))
 
 # Each path pattern, once. An impact writes its record, its series and its final configuration.
@@ -52,8 +57,19 @@ def study_records(study, **tags):
 
 
 def model_inputs(wildcards):
-    """Files whose edit reruns a row's impacts (model A: its deck)."""
-    return list(models.get(SHEET.get(wildcards.study, wildcards.name).model).inputs)
+    """Files whose edit reruns a row's impacts (model A: its deck), and for a row whose settings
+    --tolerance chooses, the calibration table (ancient: a recalibration changes what a rerun
+    would choose, but does not by itself invalidate the records made before; delete them to redo)."""
+    row = SHEET.get(wildcards.study, wildcards.name)
+    inputs = list(models.get(row.model).inputs)
+    if row.tolerance is not None:
+        inputs.append(ancient(CALIBRATION_TABLE))
+    return inputs
+
+
+def run_args(wildcards):
+    """The command-line arguments of a row's job."""
+    return SHEET.get(wildcards.study, wildcards.name).cli_args(CALIBRATION_TABLE)
 
 
 COR = PROFILE["cor_vs_velocity"]

@@ -12,7 +12,7 @@ rule impact:
     benchmark:
         f"{OUT}/benchmarks/{{study}}/{{name}}.tsv"
     params:
-        args=lambda wc: SHEET.get(wc.study, wc.name).cli_args(),
+        args=run_args,
     threads: 1
     resources:
         runtime=120,
@@ -30,7 +30,7 @@ rule samples:
     benchmark:
         f"{OUT}/benchmarks/{{study}}/{{name}}.tsv"
     params:
-        args=lambda wc: SHEET.get(wc.study, wc.name).cli_args(),
+        args=run_args,
         pattern=lambda wc: SAMPLE.format(study=wc.study, name=wc.name, seed="{seed}") + ".json",
     threads: 1
     resources:

@@ -10,6 +10,16 @@ properties:
   results:
     type: [string, "null"]
     description: output folder; null takes the profile's own
+  calibration:
+    $ref: "#/$defs/calibration"
+  verification:
+    type: object
+    required: [fraction, seed, parts]
+    additionalProperties: false
+    properties:
+      fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
+      seed: {type: integer, minimum: 0}
+      parts: {type: integer, minimum: 1, maximum: 64}
   profiles:
     type: object
     minProperties: 1
@@ -44,10 +54,65 @@ $defs:
       thermal:
         type: object
         description: settings of the T > 0 samples only
+      tolerance: {$ref: "#/$defs/tolerance"}
     additionalProperties:
       anyOf:
         - {type: [number, string]}
         - {type: array, minItems: 1, uniqueItems: true, items: {type: [number, string]}}
+  tolerance:
+    description: >
+      the settings --tolerance chooses from the calibration table: a number (the COR's absolute
+      error) or {measure: error} with measure cor, contact_time or max_force (relative errors); null: the entry's own settings, no tolerance
+    oneOf:
+      - {type: "null"}
+      - {type: number, exclusiveMinimum: 0, maximum: 1}
+      - type: object
+        minProperties: 1
+        maxProperties: 1
+        propertyNames: {enum: [cor, contact_time, max_force]}
+        additionalProperties: {type: number, exclusiveMinimum: 0, maximum: 1}
+  ladder:
+    type: object
+    required: [knob, reference, values]
+    additionalProperties: false
+    properties:
+      knob: {type: string}
+      reference: {anyOf: [{type: [number, string]}, {type: object, minProperties: 1}]}
+      values: {type: array, minItems: 1, uniqueItems: true, items: {type: [number, string]}}
+      with: {type: object}
+      tunable: {type: boolean}
+      velocities: {$ref: "#/$defs/velocities"}
+  calibration:
+    type: object
+    required: [table, safety, bases]
+    additionalProperties: false
+    properties:
+      table: {type: string, minLength: 1}
+      safety: {type: number, minimum: 1}
+      bases:
+        type: array
+        minItems: 1
+        items:
+          type: object
+          required: [name, scene, velocities, ladders]
+          additionalProperties: false
+          properties:
+            name: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+            scene:
+              type: object
+              required: [model]
+            velocities: {$ref: "#/$defs/velocities"}
+            ladders: {type: array, minItems: 1, items: {$ref: "#/$defs/ladder"}}
+            thermal:
+              type: object
+              required: [temperatures, velocities, samples]
+              additionalProperties: false
+              properties:
+                temperatures: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+                velocities: {$ref: "#/$defs/velocities"}
+                samples: {type: integer, minimum: 2, maximum: 100}
+                reference: {type: object}
+                values: {type: object, additionalProperties: {type: array, minItems: 1}}
   entries:
     type: array
     minItems: 1
@@ -65,6 +130,7 @@ $defs:
         properties:
           velocities: {$ref: "#/$defs/velocities"}
           models: {$ref: "#/$defs/entries"}
+          tolerance: {$ref: "#/$defs/tolerance"}
       force_vs_compression:
         type: object
         required: [velocities, models]
@@ -72,6 +138,7 @@ $defs:
         properties:
           velocities: {$ref: "#/$defs/velocities"}
           models: {$ref: "#/$defs/entries"}
+          tolerance: {$ref: "#/$defs/tolerance"}
       contact_time:
         type: object
         required: [velocities, models]
@@ -79,6 +146,7 @@ $defs:
         properties:
           velocities: {$ref: "#/$defs/velocities"}
           models: {$ref: "#/$defs/entries"}
+          tolerance: {$ref: "#/$defs/tolerance"}
       temperature_sweep:
         type: object
         required: [temperatures, velocities, low_velocities, samples, models, deformed_example]
@@ -93,6 +161,7 @@ $defs:
           low_velocities: {$ref: "#/$defs/velocities"}
           samples: {type: integer, minimum: 2, maximum: 1000}
           models: {$ref: "#/$defs/entries"}
+          tolerance: {$ref: "#/$defs/tolerance"}
           deformed_example:
             allOf:
               - {$ref: "#/$defs/entry"}
@@ -104,3 +173,4 @@ $defs:
         properties:
           velocities: {$ref: "#/$defs/velocities"}
           series: {$ref: "#/$defs/entries"}
+          tolerance: {$ref: "#/$defs/tolerance"}

@@ -134,3 +134,32 @@ def test_thermal_contact_ends_only_back_at_the_start_height(tmp_path):
                         out=tmp_path / "hot.json")
     series = np.load(tmp_path / record.outputs["series"])
     assert series["compression"][-1] <= series["compression"][0] + 1e-12
+
+
+# COR of v = 0.1 c, 437 modes, computed with the int knob integrator_order (4, 2) before it
+# became the str knob integrator: the same steps, so the same numbers (bit-identical on the
+# machine that made them; the tolerance leaves room for another BLAS's last digits)
+COR_BEFORE_KNOB = {("yoshida4", 0.01): 0.9491470157673287, ("strang", 0.01): 0.9490963966158474,
+                   ("yoshida4", 0.02): 0.9491274709448909, ("strang", 0.02): 0.9490281946064425}
+
+
+@pytest.mark.parametrize("integrator, dt", sorted(COR_BEFORE_KNOB))
+def test_integrator_knob_keeps_the_cor_of_integrator_order(integrator, dt):
+    record = run_impact(Scene(model="B", impact_velocity=0.1, modes=437, dt=dt, integrator=integrator))
+    assert record.cor == pytest.approx(COR_BEFORE_KNOB[integrator, dt], rel=1e-12, abs=0)
+
+
+def test_integrator_knob_names_its_scheme_in_the_record():
+    from diskimpact.modal.model import INTEGRATORS
+
+    record = run_impact(Scene(model="B", impact_velocity=0.1, modes=40, integrator="strang"))
+    assert record.settings["integrator"] == INTEGRATORS["strang"]
+    assert record.params["integrator"] == "strang"
+    assert Scene(model="B", impact_velocity=0.1).integrator == "yoshida4"
+
+
+def test_unknown_integrator_rejected_before_the_run():
+    with pytest.raises(SceneError, match="integrator .*must be one of yoshida4, strang"):
+        Scene(model="B", impact_velocity=0.1, integrator="euler")
+    with pytest.raises(SceneError, match="no setting 'integrator_order'"):
+        Scene(model="B", impact_velocity=0.1, integrator_order=4)

@@ -1,4 +1,5 @@
-"""Model B's symplectic integrator: order, energy conservation, failure modes, the loop's pieces."""
+"""Model B's integrators (symplectic compositions, RK4): order, energy conservation, failure
+modes, the loop's pieces."""
 
 from dataclasses import dataclass
 
@@ -24,10 +25,10 @@ def _start(system, velocity=0.1, height=1.02):
     return hamiltonian.State(height, -system.mass * velocity, zeros, zeros)
 
 
-def _run(system, dt, duration, order):
+def _run(system, dt, duration, integrator):
     state = _start(system)
     for _ in range(int(round(duration / dt))):
-        state = integrate.composition_step(state, dt, system, integrate.SCHEMES[order])
+        state = integrate.composition_step(state, dt, system, integrate.SCHEMES[integrator])
     return state
 
 
@@ -39,12 +40,13 @@ def _error(state, reference, system):
 @pytest.fixture(scope="module")
 def reference(system):
     """0.8 R/c into a v = 0.1 c contact, dt = 0.01/32."""
-    return _run(system, 0.01 / 32, 0.8, order=4)
+    return _run(system, 0.01 / 32, 0.8, "yoshida4")
 
 
-@pytest.mark.parametrize("order", [4, 2])
-def test_composition_error_scales_with_its_order(system, reference, order):
-    errors = [_error(_run(system, dt, 0.8, order), reference, system) for dt in (0.01, 0.005, 0.0025)]
+@pytest.mark.parametrize("integrator, order", [("yoshida4", 4), ("strang", 2)])
+def test_composition_error_scales_with_its_order(system, reference, integrator, order):
+    errors = [_error(_run(system, dt, 0.8, integrator), reference, system)
+              for dt in (0.01, 0.005, 0.0025)]
     slopes = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
     assert np.all(slopes > order - 0.3), slopes
     assert np.all(slopes < order + 0.5), slopes
@@ -74,16 +76,16 @@ def test_production_loop_matches_pure_steps(system):
     assert trajectory.series["time"][-1] == pytest.approx(trajectory.steps * 5e-3)
 
 
-@pytest.mark.parametrize("order", [4, 2])
-def test_production_step_is_the_composition_step(system, order):
+@pytest.mark.parametrize("integrator", ["yoshida4", "strang"])
+def test_production_step_is_the_composition_step(system, integrator):
     """make_step (merged kicks, precomputed rotations) against composition_step, in contact."""
     rng = np.random.default_rng(11)
     q, p = rng.normal(0, 1e-4, system.modes), rng.normal(0, 1e-4, system.modes)
     state = hamiltonian.State(1.02, -system.mass * 0.1, q, p)
     wall = hamiltonian.wall_forces(state.y0, state.q, system)
     assert wall[1] > 0.1  # in contact
-    stepped, wall_after = integrate.make_step(system, 5e-3, order)(state, wall)
-    reference = integrate.composition_step(state, 5e-3, system, integrate.SCHEMES[order])
+    stepped, wall_after = integrate.make_integrator_step(integrator, system, 5e-3)(state, wall)
+    reference = integrate.composition_step(state, 5e-3, system, integrate.SCHEMES[integrator])
     assert stepped.y0 == pytest.approx(reference.y0, rel=1e-15)
     assert stepped.p0 == pytest.approx(reference.p0, rel=1e-14)
     for mine, theirs in ((stepped.q, reference.q), (stepped.p, reference.p)):
@@ -149,7 +151,7 @@ def test_toy_wall_coupling_runs_through_the_same_loop(toy):
     guard, extremes = integrate.EnergyGuard(toy, energy0, 1e-5, 1e-3), integrate.Extremes()
     stop = 1e-9 * energy0
     steps, final, final_wall = integrate.run_until(
-        state, wall, integrate.make_step(toy, 1e-3, 4, toy_wall_forces),
+        state, wall, integrate.make_step(toy, 1e-3, wall_forces=toy_wall_forces),
         integrate.contact_over(stop),
         (guard.observe, extremes.observe, integrate.StepBudget(10**5, 1e-3, "toy").observe))
     assert final.p0 > 0 and final_wall[0] <= stop
@@ -190,3 +192,65 @@ def test_tight_drift_bound_raises_instability():
 def test_step_budget_exhausted_raises_contact_not_over():
     with pytest.raises(ContactNotOverError, match="not over"):
         run_impact(Scene(model="B", impact_velocity=0.1, modes=40, max_steps=300))
+
+
+def test_every_integrator_knob_value_has_a_stepper():
+    from diskimpact.modal.model import INTEGRATORS
+
+    assert set(integrate.STEPPERS) == set(INTEGRATORS)
+    with pytest.raises(ValueError, match="integrator must be one of"):
+        integrate.make_integrator_step("euler", None, 0.01)
+
+
+def _run_stepper(integrator, system, dt, duration, state):
+    step = integrate.make_integrator_step(integrator, system, dt)
+    wall = hamiltonian.wall_forces(state.y0, state.q, system)
+    for _ in range(int(round(duration / dt))):
+        state, wall = step(state, wall)
+    return state
+
+
+def test_rk4_error_scales_with_fourth_order():
+    """0.8 R/c of a contact (a = 100/R: the paper's a = 500/R is still pre-asymptotic here,
+    halving dt there gives ratios ~30 at dt = 0.01 .. 0.0025, ~19 at 3e-4), against yoshida4
+    at dt/64: the error falls 16-fold a halving."""
+    soft = hamiltonian.build_system(modes.select_modes(40, SIGMA), 100.0, 50.0, 0.8)
+    start = _start(soft, height=1.1)
+    reference = _run_stepper("yoshida4", soft, 0.02 / 64, 0.8, start)
+    errors = [_error(_run_stepper("rk4", soft, dt, 0.8, start), reference, soft) for dt in (0.02, 0.01, 0.005)]
+    assert reference.p0 > start.p0 + 0.01 * soft.mass  # the wall has pushed
+    ratios = np.array(errors[:-1]) / np.array(errors[1:])
+    assert np.all(np.abs(ratios / 16 - 1) < 0.1), ratios
+
+
+def test_rk4_cor_agrees_with_yoshida4_at_small_dt():
+    scene = Scene(model="B", impact_velocity=0.1, modes=40, dt=1e-3)
+    yoshida, rk4 = run_impact(scene), run_impact(scene.with_(integrator="rk4"))
+    assert rk4.cor == pytest.approx(yoshida.cor, abs=1e-8)
+    assert rk4.steps == yoshida.steps and abs(rk4.energy_drift) < 1e-8
+
+
+def _rk4_gain(x):
+    """|R(i x)| of RK4 on an oscillator, x = omega dt: R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24."""
+    z = 1j * x
+    return abs(1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24)
+
+
+def test_rk4_refuses_a_step_past_the_fastest_modes_limit(system):
+    limit = integrate.RK4_STABILITY / np.max(system.omega)
+    assert _rk4_gain(1.001 * integrate.RK4_STABILITY) > 1 >= _rk4_gain(0.999 * integrate.RK4_STABILITY)
+    with pytest.raises(InstabilityError, match="past the stability limit"):
+        integrate.make_rk4_step(system, 1.001 * limit)
+    rng = np.random.default_rng(4)
+    state = hamiltonian.State(5.0, 0.0, rng.normal(0, 1e-3, system.modes), rng.normal(0, 1e-3, system.modes))
+    later = _run_stepper("rk4", system, 0.999 * limit, 300 * limit, state)  # out of contact
+    before, after = (hamiltonian.internal_energy(s.q, s.p, system) for s in (state, later))
+    assert 0 < after <= before  # bounded (RK4 damps), where a step past the limit grows
+
+
+def test_rk4_past_its_limit_stops_with_instability_not_a_cor():
+    with pytest.raises(InstabilityError, match="past the stability limit"):
+        run_impact(Scene(model="B", impact_velocity=0.1, modes=437, dt=0.1, integrator="rk4"))
+    # below the modes' limit (omega_max dt = 0.27) but past the wall's: the guard stops it
+    with pytest.raises(InstabilityError, match="unstable"):
+        run_impact(Scene(model="B", impact_velocity=0.2, modes=40, dt=0.03, integrator="rk4"))

@@ -56,7 +56,9 @@ def test_command_line_of_a_row_runs_exactly_its_scene(profiles):
             words += ["--out", "x{seed}.json"]
         args = build_parser().parse_args([command, *words])
         seed = row.seeds[0] if row.seeds else args.seed
-        assert _scene(args, seed) == row.scene(seed), row
+        assert args.tolerance == row.tolerance
+        args.tolerance = None  # the scene before --tolerance chooses its step (tests/test_tolerance.py)
+        assert _scene(args, seed)[0] == row.scene(seed), row
         assert dict(args.tag) == row.tags
 
 

@@ -1,0 +1,441 @@
+"""Figures 8 (cost against COR error) and 9 (stability map) and their tables, from the
+calibration table (diskimpact.calibration: one row per base, ladder value, T and v).
+
+    stability.csv   per base, dt ladder, T/T0 and v/c: the largest time step that finished, the
+                    smallest that stopped, and the largest dt up to which every ladder dt is
+                    within 1e-3 (and 1e-5) of the reference COR
+    speedup.csv     per base, T/T0, v/c and COR-error level: the cheapest row within the level
+                    (over the tunable ladders, and over all ladders), the paper settings' cost,
+                    and paper / cheapest; an aggregate line per base, T and level (geometric mean
+                    of the speed-ups over the velocities that have one)
+
+"The paper settings" are a row whose settings all equal the model's defaults (the registry's
+default_dt and knob defaults, with the base scene's own knobs, e.g. modes 1189, taken as given).
+Costs are wall seconds per impact; errors are absolute COR errors (T > 0: of sample means).
+"""
+
+from collections import defaultdict
+import json
+import math
+from pathlib import Path
+import textwrap
+
+from matplotlib import ticker
+import numpy as np
+
+from diskimpact import models
+from diskimpact.calibration import read_table
+
+from .figures import STYLE, plt, save
+from .tables import write_csv
+
+LEVELS = (1e-3, 1e-5)
+ERROR_FLOOR = 1e-16          # a COR error of 0 (bit-identical to the reference) is drawn here
+STOPPED = ("unstable", "not_over")
+REPRESENTATIVE_VELOCITIES = (0.01, 0.1, 0.3)   # figure 8's T = 0 panels, where present
+WARM_PANEL_VELOCITY = 0.1                       # its T > 0 panel: the calibrated v nearest this
+PAPER, FRONT = "paper settings (model defaults)", "Pareto front"
+UNRESOLVED = "open: error < 2 standard errors (T > 0)"
+BOUNDARY, DEFAULT_DT = "largest finishing dt", "the model's default dt (paper)"
+OUTPUTS = ("fig8_pareto.png", "fig8_pareto.pdf", "fig9_stability.png", "fig9_stability.pdf",
+           "stability.csv", "speedup.csv")
+STABILITY_COLUMNS = ("base", "model", "ladder", "temperature", "impact_velocity", "ladder_values",
+                     "largest_stable_dt", "smallest_failing_dt", "largest_dt_within_1e-3",
+                     "largest_dt_within_1e-5")
+SPEEDUP_COLUMNS = ("base", "model", "temperature", "impact_velocity", "level", "aggregate",
+                   "cheapest_tunable_ladder", "cheapest_tunable_settings", "cheapest_tunable_cor_error",
+                   "cheapest_tunable_cor_error_se", "cheapest_tunable_wall_seconds",
+                   "cheapest_ladder", "cheapest_settings", "cheapest_reference", "cheapest_cor_error",
+                   "cheapest_wall_seconds", "paper_ladder", "paper_cor_error", "paper_wall_seconds",
+                   "speedup_tunable", "speedup")
+
+
+def write_outputs(table, outdir):
+    """Read the calibration CSV `table`; write OUTPUTS into `outdir`."""
+    rows = read_table(table)
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    write_csv(outdir / "stability.csv", stability_rows(rows), list(STABILITY_COLUMNS))
+    write_csv(outdir / "speedup.csv", speedup_rows(rows), list(SPEEDUP_COLUMNS))
+    figure_pareto(rows, outdir / "fig8_pareto.png")
+    figure_stability(rows, outdir / "fig9_stability.png")
+
+
+# ---- what a row says -------------------------------------------------------------------------
+
+def has_finished(row):
+    """Every sample of the row finished (a failed reference does not say the row stopped)."""
+    if row["status"] == "ok":
+        return True
+    return row["status"] == "reference_failed" and row["finished"] == row["samples"]
+
+
+def has_stopped(row):
+    """A sample of the row stopped: unstable, or the contact was not over in time."""
+    return row["status"] in STOPPED or (row["status"] == "reference_failed" and row["finished"] < row["samples"])
+
+
+def within(row, level):
+    return has_finished(row) and row["cor_error"] is not None and row["cor_error"] <= level
+
+
+def paper_settings(row):
+    """The model's defaults (dt, wall decay, every knob), the base scene's own knobs over them."""
+    spec = models.get(row["model"])
+    defaults = {"dt": spec.default_dt, "wall_decay": spec.default_wall_decay,
+                **{knob.name: knob.default for knob in spec.knobs}}
+    return defaults | row["base_scene"]
+
+
+def is_paper_row(row):
+    """Whether every setting of the row is the model's default (a knob whose default is 'the
+    model's own rule', None, matches only None; a setting the model has no default for, never)."""
+    paper = paper_settings(row)
+    return all(name in paper and _same(paper[name], value) for name, value in row["settings"].items())
+
+
+def _same(a, b):
+    if models.is_number(a) and models.is_number(b):
+        return math.isclose(a, b, rel_tol=1e-12, abs_tol=0.0)
+    return a == b
+
+
+# ---- stability.csv ---------------------------------------------------------------------------
+
+def stability_rows(rows):
+    """One dict per (base, dt ladder, T, v) with STABILITY_COLUMNS (None: none such)."""
+    groups = defaultdict(list)
+    for row in rows:
+        if row["knob"] == "dt":
+            groups[(row["base"], row["ladder"], row["temperature"], row["impact_velocity"])].append(row)
+    table = []
+    for (base, ladder, temperature, velocity), group in sorted(groups.items()):
+        group.sort(key=lambda r: r["value"])
+        entry = {"base": base, "model": group[0]["model"], "ladder": ladder, "temperature": temperature,
+                 "impact_velocity": velocity, "ladder_values": len(group),
+                 "largest_stable_dt": max((r["value"] for r in group if has_finished(r)), default=None),
+                 "smallest_failing_dt": min((r["value"] for r in group if has_stopped(r)), default=None)}
+        for level in LEVELS:
+            entry[f"largest_dt_within_{level_text(level)}"] = largest_contiguous(group, level)
+        table.append(entry)
+    return table
+
+
+def level_text(level):
+    """1e-3, not 0.001 or 1e-03."""
+    mantissa, exponent = f"{level:.0e}".split("e")
+    return f"{mantissa}e{int(exponent)}"
+
+
+def largest_contiguous(ladder_rows, level):
+    """The largest value up to which every row of the ladder (sorted by value) is within `level`."""
+    largest = None
+    for row in ladder_rows:
+        if not within(row, level):
+            break
+        largest = row["value"]
+    return largest
+
+
+# ---- speedup.csv -----------------------------------------------------------------------------
+
+def speedup_rows(rows):
+    """Per (base, T, v, level) the cheapest rows within the level and the paper row's cost,
+    then per (base, T, level) the geometric mean of the speed-ups (SPEEDUP_COLUMNS)."""
+    groups = defaultdict(list)
+    for row in rows:
+        groups[(row["base"], row["temperature"], row["impact_velocity"])].append(row)
+    table = []
+    for (base, temperature, velocity), group in sorted(groups.items()):
+        paper = paper_row(group)
+        for level in LEVELS:
+            tunable = cheapest(group, level, tunable_only=True)
+            anyone = cheapest(group, level, tunable_only=False)
+            entry = {"base": base, "model": group[0]["model"], "temperature": temperature,
+                     "impact_velocity": velocity, "level": level,
+                     "paper_ladder": paper and paper["ladder"],
+                     "paper_cor_error": paper and paper["cor_error"],
+                     "paper_wall_seconds": paper and paper["wall_seconds"]}
+            for prefix, row in (("cheapest_tunable", tunable), ("cheapest", anyone)):
+                entry |= {f"{prefix}_ladder": row and row["ladder"],
+                          f"{prefix}_settings": row and json.dumps(row["settings"], sort_keys=True),
+                          f"{prefix}_cor_error": row and row["cor_error"],
+                          f"{prefix}_wall_seconds": row and row["wall_seconds"]}
+            entry["cheapest_tunable_cor_error_se"] = tunable and tunable["cor_error_se"]
+            entry["cheapest_reference"] = anyone and json.dumps(anyone["reference"], sort_keys=True)
+            paper_seconds = entry["paper_wall_seconds"]
+            entry["speedup_tunable"] = ratio(paper_seconds, entry["cheapest_tunable_wall_seconds"])
+            entry["speedup"] = ratio(paper_seconds, entry["cheapest_wall_seconds"])
+            table.append(entry)
+    return [{column: entry.get(column) for column in SPEEDUP_COLUMNS}
+            for entry in table + aggregate_speedups(table)]
+
+
+def cheapest(rows, level, tunable_only):
+    """The finished row with the fewest wall seconds whose COR error is <= level, or None."""
+    good = [r for r in rows if within(r, level) and r["wall_seconds"] is not None
+            and (r["tunable"] or not tunable_only)]
+    return min(good, key=lambda r: r["wall_seconds"], default=None)
+
+
+def paper_row(rows):
+    """The row at the paper settings (the plain dt ladder's first), or None (e.g. at T > 0 when
+    the thermal ladder leaves the paper's dt out)."""
+    paper = sorted((r for r in rows if is_paper_row(r)), key=lambda r: (r["ladder"] != "dt", r["ladder"]))
+    return paper[0] if paper else None
+
+
+def ratio(paper_seconds, cheapest_seconds):
+    if paper_seconds is None or not cheapest_seconds:
+        return None
+    return paper_seconds / cheapest_seconds
+
+
+def aggregate_speedups(table):
+    """Per (base, T, level) with any speed-up: the geometric mean over velocities of each."""
+    groups = defaultdict(list)
+    for entry in table:
+        groups[(entry["base"], entry["model"], entry["temperature"], entry["level"])].append(entry)
+    lines = []
+    for key in sorted(groups, key=lambda k: (*k[:3], -k[3])):
+        (base, model, temperature, level), group = key, groups[key]
+        means = {key: geometric_mean([e[key] for e in group if e[key] is not None])
+                 for key in ("speedup_tunable", "speedup")}
+        if all(m is None for m in means.values()):
+            continue
+        counts = [sum(e[key] is not None for e in group) for key in ("speedup_tunable", "speedup")]
+        lines.append({"base": base, "model": model, "temperature": temperature, "level": level,
+                      "aggregate": (f"geometric mean over the velocities with a speed-up (tunable: "
+                                    f"{counts[0]}, all ladders: {counts[1]}, of {len(group)})"), **means})
+    return lines
+
+
+def geometric_mean(values):
+    return float(np.exp(np.mean(np.log(values)))) if values else None
+
+
+# ---- figure 8 --------------------------------------------------------------------------------
+
+def pareto_front(points):
+    """The points (cost, error) no other point beats in both (cost <= and error <=, one of them
+    strictly): the lower-left envelope, sorted by cost (so errors fall)."""
+    front = []
+    for cost, error in sorted(set(points)):
+        if not front or error < front[-1][1]:
+            front.append((cost, error))
+    return front
+
+
+def pareto_panels(rows):
+    """[(temperature, velocity)] of figure 8: the representative T = 0 velocities present (all
+    T = 0 velocities if none is), then, with T > 0 rows, the highest temperature at its velocity
+    nearest WARM_PANEL_VELOCITY."""
+    cold = sorted({r["impact_velocity"] for r in rows if r["temperature"] == 0})
+    chosen = [v for v in cold if any(math.isclose(v, x) for x in REPRESENTATIVE_VELOCITIES)] or cold
+    panels = [(0.0, v) for v in chosen]
+    warm = [r for r in rows if r["temperature"] > 0]
+    if warm:
+        hottest = max(r["temperature"] for r in warm)
+        velocities = sorted({r["impact_velocity"] for r in warm if r["temperature"] == hottest})
+        panels.append((hottest, min(velocities, key=lambda v: abs(math.log(v / WARM_PANEL_VELOCITY)))))
+    return panels
+
+
+def _curve_styles(rows):
+    """{(base, ladder): (colour, marker)}: a marker per base, a colour per curve."""
+    keys = sorted({(r["base"], r["ladder"]) for r in rows})
+    bases = sorted({base for base, _ in keys})
+    markers = dict(zip(bases, "osD^v<>"))
+    colours = plt.get_cmap("tab10" if len(keys) <= 10 else "tab20").colors
+    return {key: (colours[i % len(colours)], markers.get(key[0], "o")) for i, key in enumerate(keys)}
+
+
+def figure_pareto(rows, png_path):
+    """Figure 8: COR error against wall seconds per impact, log-log, one panel per pareto_panels
+    entry, a curve per (base, ladder), the paper settings circled and the Pareto front drawn."""
+    panels = pareto_panels(rows)
+    styles = _curve_styles(rows)
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, max(len(panels), 1), figsize=(4.3 * max(len(panels), 1), 4.4),
+                                 sharex=True, sharey=True, squeeze=False, layout="constrained")
+        any_zero = False
+        for ax, (temperature, velocity) in zip(axes[0], panels):
+            any_zero |= _pareto_panel(ax, rows, temperature, velocity, styles)
+        for ax in axes[0]:
+            for level in LEVELS:
+                ax.axhline(level, color="0.35", lw=0.8, ls=":")
+                ax.annotate(level_text(level), (1, level), xycoords=("axes fraction", "data"), xytext=(-2, 2),
+                            textcoords="offset points", ha="right", va="bottom", fontsize=7, color="0.35")
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            _plain_log_ticks(ax.xaxis, [r["wall_seconds"] for r in rows])
+            ax.set_xlabel("wall seconds per impact")
+        axes[0][0].set_ylabel("COR error $|e - e_{ref}|$")
+        if not panels:
+            axes[0][0].text(0.5, 0.5, "no calibration rows", transform=axes[0][0].transAxes, ha="center")
+        handles, labels = _unique_legend(axes[0], last=(PAPER, FRONT, UNRESOLVED))
+        if handles:
+            fig.legend(handles, labels, loc="outside lower center", ncol=min(4, len(handles)), fontsize=8)
+        caption = ("Figure 8: cost against COR error of every calibrated setting, a curve per ladder; each "
+                   "ladder's error is against that ladder's reference (a ladder run at a fixed dt is compared "
+                   "at that dt). Dashed: the Pareto front over all curves of a panel; dotted: the 1e-3 and 1e-5 "
+                   "levels. Stopped runs are not shown.")
+        if any_zero:
+            caption += f" Errors of 0 (bit-identical to the reference) are drawn at {ERROR_FLOOR:g}."
+        fig.suptitle(textwrap.fill(caption, width=int(16 * 4.3 * axes.size)), fontsize=8)
+        save(fig, png_path)
+
+
+def _pareto_panel(ax, rows, temperature, velocity, styles):
+    """Draw one panel; return whether an error was floored."""
+    here = [r for r in rows if r["temperature"] == temperature and r["impact_velocity"] == velocity
+            and has_finished(r) and r["cor_error"] is not None and r["wall_seconds"] is not None]
+    curves = defaultdict(list)
+    for row in here:
+        curves[(row["base"], row["ladder"])].append(row)
+    for key, curve in sorted(curves.items()):
+        curve.sort(key=lambda r: r["value"] if models.is_number(r["value"]) else 0)
+        colour, marker = styles[key]
+        cost = [r["wall_seconds"] for r in curve]
+        error = [max(r["cor_error"], ERROR_FLOOR) for r in curve]
+        ax.plot(cost, error, "-", color=colour, lw=1, marker=marker, ms=4, label=f"{key[0]}: {key[1]}")
+        unresolved = [(c, e) for c, e, r in zip(cost, error, curve) if _unresolved(r)]
+        if unresolved:
+            ax.plot(*zip(*unresolved), marker, ls="none", ms=4, mfc="white", color=colour, label=UNRESOLVED)
+    paper = [(r["wall_seconds"], max(r["cor_error"], ERROR_FLOOR)) for r in here if is_paper_row(r)]
+    if paper:
+        ax.plot(*zip(*paper), "o", ms=11, mfc="none", mec="k", mew=1.3, label=PAPER)
+    front = pareto_front([(r["wall_seconds"], max(r["cor_error"], ERROR_FLOOR)) for r in here])
+    if front:
+        cost, error = zip(*front)
+        ax.step(cost, error, where="post", color="k", ls="--", lw=1, label=FRONT)
+    where = "$T = 0$" if temperature == 0 else f"$T/T_0$ = {temperature:g}, sample means"
+    ax.set_title(f"$v = {velocity:g}\\,c$, {where}", fontsize=9)
+    if not here:
+        ax.text(0.5, 0.5, "no finished rows", transform=ax.transAxes, ha="center", va="center")
+    return any(r["cor_error"] < ERROR_FLOOR for r in here)
+
+
+def _unresolved(row):
+    se = row.get("cor_error_se")
+    return row["temperature"] > 0 and se is not None and row["cor_error"] < 2 * se
+
+
+def _plain_log_ticks(axis, values):
+    """Labels at powers of ten (1, 2, 5 times them where `values` span two decades or less),
+    written plainly, none at the other minor ticks: the default labels every minor tick of an
+    axis under a decade, and they run together."""
+    values = [v for v in values if v and v > 0]
+    narrow = not values or max(values) / min(values) <= 100
+    axis.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 5.0) if narrow else (1.0,)))
+    axis.set_major_formatter(ticker.FuncFormatter(lambda x, _: f"{x:g}"))
+    axis.set_minor_formatter(ticker.NullFormatter())
+
+
+def _unique_legend(axes, first=(), last=()):
+    """One (handle, label) per label over `axes`: `first` in its order, the rest sorted, `last`."""
+    seen = {}
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(label, handle)
+    middle = sorted(k for k in seen if k not in first and k not in last)
+    order = [k for k in first if k in seen] + middle + [k for k in last if k in seen]
+    return [seen[k] for k in order], order
+
+
+# ---- figure 9 --------------------------------------------------------------------------------
+
+CLASSES = (("within 1e-3 of the reference", "o", "tab:green"),
+           ("finished, COR error > 1e-3", "s", "tab:orange"),
+           ("stopped (unstable / contact not over)", "X", "tab:red"),
+           ("reference failed (no error)", "+", "0.5"))
+
+
+def stability_class(row):
+    """Index into CLASSES of a dt-ladder row."""
+    if has_stopped(row):
+        return 2
+    if row["cor_error"] is None:
+        return 3
+    return 0 if row["cor_error"] <= LEVELS[0] else 1
+
+
+def figure_stability(rows, png_path):
+    """Figure 9: per (base, dt ladder) a row of panels, one per temperature: each calibrated
+    (v, dt) classed by CLASSES, the largest finishing dt per velocity drawn as the boundary."""
+    dt_rows = [r for r in rows if r["knob"] == "dt"]
+    ladders = sorted({(r["base"], r["ladder"]) for r in dt_rows})
+    temperatures = sorted({r["temperature"] for r in dt_rows})
+    nrows, ncols = max(len(ladders), 1), max(len(temperatures), 1)
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(nrows, ncols, figsize=(4.2 * ncols, 3.0 * nrows + 0.6), squeeze=False,
+                                 layout="constrained")
+        units = {}
+        for i, (base, ladder) in enumerate(ladders):
+            for j, temperature in enumerate(temperatures):
+                here = [r for r in dt_rows
+                        if (r["base"], r["ladder"], r["temperature"]) == (base, ladder, temperature)]
+                if here:
+                    units[i, j] = models.get(here[0]["model"]).time_unit
+                    steps = [r["value"] for r in dt_rows if (r["base"], r["ladder"]) == (base, ladder)]
+                    velocities = [r["impact_velocity"] for r in dt_rows]
+                    _stability_panel(axes[i][j], here)
+                    axes[i][j].set_ylim(*_log_limits(steps))
+                    axes[i][j].set_xlim(*_log_limits(velocities))
+                    _plain_log_ticks(axes[i][j].yaxis, steps)
+                    _plain_log_ticks(axes[i][j].xaxis, velocities)
+                else:
+                    axes[i][j].set_axis_off()
+        _label_outer(axes, units, "impact velocity $v/c$", "time step dt")
+        if not ladders:
+            axes[0][0].text(0.5, 0.5, "no dt ladders", transform=axes[0][0].transAxes, ha="center")
+        handles, labels = _unique_legend(axes.ravel(), first=[c[0] for c in CLASSES] + [BOUNDARY, DEFAULT_DT])
+        if handles:
+            fig.legend(handles, labels, loc="outside lower center", ncol=min(3, len(handles)), fontsize=8)
+        fig.suptitle("Figure 9: stability map, each calibrated (v, dt) against the ladder's reference "
+                     "(T > 0: COR error of sample means)", fontsize=9)
+        save(fig, png_path)
+
+
+def _log_limits(values, margin=1.4):
+    values = [v for v in values if v and v > 0]
+    return (min(values) / margin, max(values) * margin) if values else (None, None)
+
+
+def _label_outer(axes, units, xlabel, ylabel):
+    """An x label under the lowest drawn panel of each column, a y label (in the model's time
+    unit) left of the first drawn panel of each row; units: {(row, column): time unit}."""
+    for (i, j), unit in units.items():
+        if not any((k, j) in units for k in range(i + 1, len(axes))):
+            axes[i][j].set_xlabel(xlabel)
+        if not any((i, k) in units for k in range(j)):
+            axes[i][j].set_ylabel(f"{ylabel} ({unit})")
+
+
+def _stability_panel(ax, rows):
+    first = rows[0]
+    spec = models.get(first["model"])
+    by_class = defaultdict(list)
+    for row in rows:
+        by_class[stability_class(row)].append((row["impact_velocity"], row["value"]))
+    for index, points in sorted(by_class.items()):
+        label, marker, colour = CLASSES[index]
+        ax.plot(*zip(*points), marker, ls="none", color=colour, ms=6 if marker != "+" else 8, label=label)
+    boundary = stability_boundary(rows)
+    if boundary:
+        ax.plot(*zip(*boundary), "k-", lw=1, label=BOUNDARY)
+    ax.axhline(spec.default_dt, color="0.4", ls=":", lw=1, label=DEFAULT_DT)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    where = "$T = 0$" if first["temperature"] == 0 else f"$T/T_0$ = {first['temperature']:g}"
+    ax.set_title(f"{first['base']}: {first['ladder']}, {where}", fontsize=9)
+
+
+def stability_boundary(rows):
+    """[(v, largest dt that finished at v)] over the velocities where one did."""
+    largest = {}
+    for row in rows:
+        if has_finished(row):
+            v = row["impact_velocity"]
+            largest[v] = max(largest.get(v, row["value"]), row["value"])
+    return sorted(largest.items())

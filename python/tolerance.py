@@ -1,0 +1,256 @@
+"""--tolerance: the cheapest calibrated settings whose error stays under a requested bound.
+
+The calibration table (diskimpact.calibration, results/calibration/calibration.csv) holds, per
+base scene, ladder value and calibrated (v, T), the error of one measure against a converged
+reference and the cost per impact. For a scene and a tolerance TOL on a measure:
+
+1. The bases that cover the scene: same model, and every setting that no tunable ladder
+   changes equal to the base's (the model may relax this: model A's calibration at R = 20
+   covers larger disks, whose contact lasts more steps of the same size).
+2. The calibrated velocities that bracket the scene's (the one equal to it, or the nearest
+   below and above); at T > 0 also the smallest calibrated temperature >= T with its own
+   bracketing velocities. Outside that range: the paper's settings, said on stderr.
+3. For each tunable ladder value, the predicted error
+       safety x max(error at the bracketing rows).
+   At T = 0 the error is the requested measure's. At T > 0 it is the rows' largest energy
+   excursion: the per-sample COR of a hot disk is chaotic (a changed step changes each
+   trajectory, and so does a T = 0 plastic impact), so what a step can bias is the ensemble
+   mean, and a symplectic integrator samples the dynamics of a shadow Hamiltonian whose
+   distance from the true one is what the energy excursion measures. The rows' sample means
+   must also agree with the reference's within three standard errors, and every sample must
+   have finished. Any bracketing row that stopped (unstable, contact not over) rules the
+   value out.
+4. The cheapest value (mean wall seconds at the bracketing rows) whose prediction is <= TOL.
+   None (an ill-conditioned scene, e.g. a plastic impact whose COR moves by 1e-2 between the
+   paper's step and half of it): the paper's settings, said on stderr.
+
+The safety factor (config.yaml calibration.safety, 2) covers the interpolation between
+calibrated velocities (the error is not monotonic in v: the max of both neighbours is taken,
+and the factor covers what lies between them) and temperatures; the verification rule reruns
+a random 5 % of the paper profile at the paper's settings and checks the promise.
+"""
+
+from dataclasses import dataclass, field
+import functools
+import hashlib
+from pathlib import Path
+import sys
+
+from .calibration import ERROR_COLUMNS, read_table
+from .models import SceneError, is_number
+
+DEFAULT_TABLE = Path(__file__).resolve().parents[1] / "results" / "calibration" / "calibration.csv"
+DEFAULT_SAFETY = 2.0
+CONSISTENCY_SE = 3.0  # T > 0: sample means must agree with the reference within this many SE
+# Scene fields that say what is simulated at which cost, never how accurately.
+_FREE_FIELDS = {"impact_velocity", "temperature", "seed", "sample_every", "max_steps"}
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """A requested bound: measure (cor, contact_time, max_force) and its error."""
+
+    measure: str
+    error: float
+
+    def __str__(self):
+        return f"{self.measure}={self.error:g}"
+
+
+def parse_tolerance(text):
+    """'1e-3' (the COR) or 'contact_time=1e-3' -> Tolerance; SceneError if it is not one."""
+    measure, sep, value = str(text).rpartition("=")
+    measure = measure if sep else "cor"
+    try:
+        error = float(value)
+    except ValueError:
+        error = None
+    if measure not in ERROR_COLUMNS or error is None or not is_number(error) or not 0 < error <= 1:
+        raise SceneError(f"--tolerance must be an error in (0, 1], optionally as MEASURE=ERROR with "
+                         f"MEASURE one of {', '.join(ERROR_COLUMNS)}, got {text!r}")
+    return Tolerance(measure, error)
+
+
+@dataclass
+class Choice:
+    """What --tolerance chose: settings to apply to the scene, and what it promises."""
+
+    tolerance: Tolerance
+    settings: dict
+    predicted_error: float | None
+    fallback: bool
+    note: str
+    base: str | None = None
+    ladder: str | None = None
+    calibrated_velocities: list = field(default_factory=list)
+    calibrated_temperature: float | None = None
+    safety: float = DEFAULT_SAFETY
+    table: str = ""
+    table_sha256: str = ""
+
+    def to_dict(self):
+        return {"measure": self.tolerance.measure, "tolerance": self.tolerance.error,
+                "settings": self.settings, "predicted_error": self.predicted_error,
+                "fallback": self.fallback, "note": self.note, "base": self.base, "ladder": self.ladder,
+                "calibrated_velocities": self.calibrated_velocities,
+                "calibrated_temperature": self.calibrated_temperature, "safety": self.safety,
+                "calibration_table": self.table, "calibration_sha256": self.table_sha256}
+
+
+@functools.cache
+def _table(path):
+    path = Path(path)
+    if not path.exists():
+        raise SceneError(f"--tolerance needs the calibration table {path}; build it with "
+                         "`snakemake -j2 calibrate` (or pass --calibration FILE)")
+    return read_table(path), hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _bracket(values, x):
+    """The calibrated values that bracket x: [x] if calibrated, else its neighbours; [] outside."""
+    values = sorted(set(values))
+    if not values or x < values[0] * (1 - 1e-12) or x > values[-1] * (1 + 1e-12):
+        return []
+    close = [v for v in values if abs(v - x) <= 1e-12 * max(abs(x), 1e-300)]
+    if close:
+        return close
+    below = max(v for v in values if v < x)
+    above = min(v for v in values if v > x)
+    return [below, above]
+
+
+def _covers(spec, base_params, scene, tuned):
+    """Whether a base's calibration applies to `scene` (all other settings as calibrated)."""
+    params = scene.to_dict()
+    for name, value in base_params.items():
+        if name in _FREE_FIELDS or name in tuned or name == "model":
+            continue
+        if not spec.calibration_covers(name, value, params[name]):
+            return False
+    return True
+
+
+def choose(scene, tolerance, table=DEFAULT_TABLE, safety=DEFAULT_SAFETY):
+    """The Choice for `scene` under `tolerance` (a Tolerance or its text)."""
+    from .scene import Scene
+
+    if not isinstance(tolerance, Tolerance):
+        tolerance = parse_tolerance(tolerance)
+    rows, digest = _table(str(table))
+    spec = scene.spec
+    common = {"tolerance": tolerance, "safety": safety, "table": str(table), "table_sha256": digest}
+    error_column = ERROR_COLUMNS[tolerance.measure]
+    candidates = []
+    reasons = []
+    for base in sorted({r["base"] for r in rows if r["model"] == scene.model}):
+        mine = [r for r in rows if r["base"] == base]
+        tunable = [r for r in mine if r["tunable"]]
+        tuned = {name for r in tunable for name in r["settings"]}
+        base_scene = Scene(**_base_fields(mine[0]), impact_velocity=scene.impact_velocity)
+        if not _covers(spec, base_scene.to_dict(), scene, tuned):
+            reasons.append(f"{base} is calibrated for other settings")
+            continue
+        if scene.temperature > 0:
+            temperatures = sorted({r["temperature"] for r in tunable if r["temperature"] > 0})
+            above = [t for t in temperatures if t >= scene.temperature * (1 - 1e-12)]
+            if not above:
+                reasons.append(f"{base} is calibrated for T/T0 <= {max(temperatures, default=0):g}")
+                continue
+            calibrated_temperature = above[0]
+        else:
+            calibrated_temperature = 0.0
+        at = [r for r in tunable if r["temperature"] == calibrated_temperature]
+        velocities = _bracket([r["impact_velocity"] for r in at], scene.impact_velocity)
+        if not velocities:
+            reasons.append(f"{base} at T/T0 = {calibrated_temperature:g} is calibrated for v/c in "
+                           f"[{min(r['impact_velocity'] for r in at):g}, {max(r['impact_velocity'] for r in at):g}]")
+            continue
+        for ladder, settings_key in sorted({(r["ladder"], _key(r["settings"])) for r in at}, key=str):
+            needed = [r for r in at if r["ladder"] == ladder and _key(r["settings"]) == settings_key
+                      and r["impact_velocity"] in velocities]
+            prediction = _prediction(needed, len(velocities), error_column, calibrated_temperature > 0)
+            if prediction is None:
+                continue
+            cost = sum(r["wall_seconds"] for r in needed) / len(needed)
+            candidates.append((safety * prediction, cost, base, ladder, needed[0]["settings"], velocities,
+                               calibrated_temperature))
+    if not candidates:
+        note = ("no calibration covers this scene (" + "; ".join(reasons or ["no base for its model"])
+                + "): running at the paper's settings")
+        return Choice(settings={}, predicted_error=None, fallback=True, note=note, **common)
+    good = [c for c in candidates if c[0] <= tolerance.error]
+    if not good:
+        # ill-conditioned here (a plastic impact: even the paper's settings are off the converged
+        # reference by more than the tolerance): the paper's settings, and say so
+        paper = [c for c in candidates if _is_default(spec, c[4])]
+        best = min(candidates)
+        note = (f"no calibrated setting reaches {tolerance} at v/c = {scene.impact_velocity:g}, "
+                f"T/T0 = {scene.temperature:g} (the most accurate, {_describe(best[4])}, is predicted to "
+                f"{best[0]:.2g}" + (f"; the paper's to {paper[0][0]:.2g}" if paper else "")
+                + "): running at the paper's settings")
+        return Choice(settings={}, predicted_error=paper[0][0] if paper else None, fallback=True, note=note,
+                      base=best[2], calibrated_velocities=best[5], calibrated_temperature=best[6], **common)
+    predicted, cost, base, ladder, settings, velocities, calibrated_temperature = min(
+        good, key=lambda c: (c[1], c[0]))
+    what = "energy excursion" if calibrated_temperature > 0 else "error"
+    note = (f"{_describe(settings)}: predicted {tolerance.measure} error {predicted:.2g} <= {tolerance.error:g} "
+            f"({safety:g} x the calibrated {what} at v/c = {', '.join(f'{v:g}' for v in velocities)}, "
+            f"T/T0 = {calibrated_temperature:g}; base {base})")
+    return Choice(settings=settings, predicted_error=predicted, fallback=False, note=note, base=base,
+                  ladder=ladder, calibrated_velocities=velocities, calibrated_temperature=calibrated_temperature,
+                  **common)
+
+
+def _prediction(rows, count, error_column, thermal):
+    """The largest error over the bracketing rows, or None if one is missing or stopped.
+
+    T = 0: the requested measure's error. T > 0: the largest energy excursion, and None
+    unless every sample finished and the sample means agree with the reference's within
+    CONSISTENCY_SE standard errors.
+    """
+    if len(rows) != count or any(r["status"] != "ok" for r in rows):
+        return None
+    if not thermal:
+        errors = [r[error_column] for r in rows]
+        return None if None in errors else max(errors)
+    for r in rows:
+        if r["cor_error"] is None or r["energy_excursion"] is None:
+            return None
+        if r["cor_error_se"] is not None and r["cor_error"] > CONSISTENCY_SE * r["cor_error_se"] + 1e-12:
+            return None
+    return max(r["energy_excursion"] for r in rows)
+
+
+def _is_default(spec, settings):
+    """Whether `settings` are the model's paper settings (its default time step and knobs)."""
+    defaults = {"dt": spec.default_dt, **{k.name: k.default for k in spec.knobs}}
+    return all(name in defaults and defaults[name] == value for name, value in settings.items())
+
+
+def _key(settings):
+    return tuple(sorted(settings.items()))
+
+
+def _describe(settings):
+    return ", ".join(f"{k} = {v:g}" if isinstance(v, float) else f"{k} = {v}" for k, v in sorted(settings.items()))
+
+
+def _base_fields(row):
+    """The scene fields of a calibration row's base (its model and fixed settings)."""
+    return {"model": row["model"], **row.get("base_scene", {})}
+
+
+def apply(scene, tolerance, explicit=(), table=DEFAULT_TABLE, safety=DEFAULT_SAFETY, warn=True):
+    """(scene with the chosen settings, Choice). explicit: settings the user set by hand,
+    which --tolerance may not override (SceneError)."""
+    rows, _ = _table(str(table))
+    tuned = {name for r in rows if r["model"] == scene.model and r["tunable"] for name in r["settings"]}
+    clash = sorted(set(explicit) & tuned)
+    if clash:
+        raise SceneError(f"--tolerance chooses {', '.join(clash)}; do not set it as well")
+    choice = choose(scene, tolerance, table, safety)
+    if choice.fallback and warn:
+        print(f"diskimpact: --tolerance {choice.tolerance}: {choice.note}", file=sys.stderr)
+    return scene.with_(**choice.settings), choice
+
+

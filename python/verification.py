@@ -1,0 +1,158 @@
+"""Verification: rerun a seeded random share of the records whose settings --tolerance chose,
+at the paper's settings, and check that each study kept the tolerance it promised.
+
+    python -m diskimpact.verification run RUNS_FOLDER --fraction 0.05 --seed 1 --part 0 --parts 2 --out P0.json
+    python -m diskimpact.verification table P0.json P1.json --out verification.csv
+    python -m diskimpact.verification check verification.csv     # exit 1 if a study failed
+
+The share is of every record under RUNS_FOLDER (0.05: 5 %), drawn among the tuned ones (a
+record made at the paper's settings would rerun to itself). For a T = 0 record the
+difference is the record's own measure (the COR's absolute difference, or the relative one
+of the contact time or peak force) and must stay within its tolerance. A T > 0 sample is
+chaotic (the paper's time step gives another trajectory), so per study the paired mean
+difference of its reruns must stay within the tolerance plus three standard errors; the
+largest single difference is reported beside it.
+"""
+
+import argparse
+import csv
+import json
+import math
+from pathlib import Path
+import random
+import statistics
+import sys
+
+from .impact import run_impact
+from .record import load_record
+from .scene import Scene
+
+COLUMNS = ("study", "temperature", "records", "checked", "measure", "tolerance", "largest_difference",
+           "mean_difference", "standard_error", "bound", "largest_predicted", "passed", "seconds_tuned",
+           "seconds_paper")
+
+
+def picks(runs, fraction, seed):
+    """The record paths to verify: round(fraction x all records), drawn among the tuned ones."""
+    paths = sorted(Path(runs).rglob("*.json"))
+    tuned = [p for p in paths if _tuned(p)]
+    count = min(len(tuned), max(1, round(fraction * len(paths)))) if tuned else 0
+    return sorted(random.Random(seed).sample(tuned, count)), len(paths)
+
+
+def _tuned(path):
+    record = load_record(path)
+    return bool(record.tolerance and record.tolerance.get("settings"))
+
+
+def difference(record, rerun):
+    measure = record.tolerance["measure"]
+    if measure == "cor":
+        return record.cor - rerun.cor
+    return getattr(record, measure) / getattr(rerun, measure) - 1
+
+
+def run_part(runs, fraction, seed, part, parts, out, progress=print):
+    chosen, total = picks(runs, fraction, seed)
+    mine = chosen[part::parts]
+    results = []
+    for number, path in enumerate(mine, 1):
+        record = load_record(path)
+        paper = Scene(**record.curve_params)
+        rerun = run_impact(paper)
+        results.append({"record": str(path), "study": record.tags.get("study", "?"),
+                        "temperature": record.params["temperature"], "measure": record.tolerance["measure"],
+                        "tolerance": record.tolerance["tolerance"],
+                        "predicted_error": record.tolerance["predicted_error"],
+                        "difference": difference(record, rerun), "seconds_tuned": record.wall_seconds,
+                        "seconds_paper": rerun.wall_seconds, "settings": record.tolerance["settings"]})
+        progress(f"[{number}/{len(mine)}] {path}: difference {results[-1]['difference']:.3g} "
+                 f"(tolerance {results[-1]['tolerance']:g})")
+    data = {"records": total, "picked": len(chosen), "fraction": fraction, "seed": seed, "results": results}
+    Path(out).parent.mkdir(parents=True, exist_ok=True)
+    Path(out).write_text(json.dumps(data, indent=1) + "\n")
+
+
+def summarise(parts):
+    """One row per (study, T = 0 or T > 0) of the reruns in the part files."""
+    results, total = [], 0
+    for name in parts:
+        data = json.loads(Path(name).read_text())
+        results += data["results"]
+        total = data["records"]
+    groups = {}
+    for r in results:
+        groups.setdefault((r["study"], "T > 0" if r["temperature"] > 0 else "T = 0", r["measure"]), []).append(r)
+    rows = []
+    for (study, temperature, measure), members in sorted(groups.items()):
+        differences = [r["difference"] for r in members]
+        tolerance = min(r["tolerance"] for r in members)
+        row = {"study": study, "temperature": temperature, "records": total, "checked": len(members),
+               "measure": measure, "tolerance": tolerance,
+               "largest_difference": max(abs(d) for d in differences),
+               "mean_difference": statistics.fmean(differences),
+               "largest_predicted": max(r["predicted_error"] for r in members),
+               "seconds_tuned": sum(r["seconds_tuned"] for r in members),
+               "seconds_paper": sum(r["seconds_paper"] for r in members)}
+        if temperature == "T > 0":
+            se = statistics.stdev(differences) / math.sqrt(len(differences)) if len(differences) > 1 else math.inf
+            row["standard_error"] = se
+            row["bound"] = tolerance + 3 * se
+            row["passed"] = abs(row["mean_difference"]) <= row["bound"]
+        else:
+            row["bound"] = tolerance
+            row["passed"] = row["largest_difference"] <= tolerance
+        rows.append(row)
+    return rows
+
+
+def write_table(parts, out):
+    rows = summarise(parts)
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with out.open("w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=COLUMNS, restval="")
+        writer.writeheader()
+        writer.writerows(rows)
+    return rows
+
+
+def check(table):
+    with Path(table).open(newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    failed = [r for r in rows if r["passed"] != "True"]
+    for r in failed:
+        print(f"verification failed: {r['study']} ({r['temperature']}): difference "
+              f"{r['largest_difference'] if r['temperature'] == 'T = 0' else r['mean_difference']} "
+              f"exceeds {r['bound']}", file=sys.stderr)
+    return 1 if failed or not rows else 0
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m diskimpact.verification", description=__doc__.split("\n")[0])
+    commands = parser.add_subparsers(dest="command", required=True)
+    run = commands.add_parser("run", help="rerun one part of the picked records at the paper's settings")
+    run.add_argument("runs")
+    run.add_argument("--fraction", type=float, default=0.05)
+    run.add_argument("--seed", type=int, default=1)
+    run.add_argument("--part", type=int, default=0)
+    run.add_argument("--parts", type=int, default=1)
+    run.add_argument("--out", required=True)
+    table = commands.add_parser("table", help="merge the parts into the verification table")
+    table.add_argument("parts", nargs="+")
+    table.add_argument("--out", required=True)
+    checker = commands.add_parser("check", help="exit 1 if a study exceeded its tolerance")
+    checker.add_argument("table")
+    args = parser.parse_args(argv)
+    if args.command == "run":
+        run_part(args.runs, args.fraction, args.seed, args.part, args.parts, args.out,
+                 lambda text: print(text, file=sys.stderr, flush=True))
+        return 0
+    if args.command == "table":
+        write_table(args.parts, args.out)
+        return 0
+    return check(args.table)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,166 @@
+"""Calibration and --tolerance: the cheapest calibrated settings under a bound, or a clear no."""
+
+import csv
+import json
+
+import pytest
+
+from diskimpact import calibration, tolerance
+from diskimpact.calibration import COLUMNS, Ladder, Point, run_point
+from diskimpact.cli import main
+from diskimpact.impact import run_impact
+from diskimpact.record import load_record
+from diskimpact.scene import Scene, SceneError
+
+
+def _row(v, dt, error, seconds, temperature=0.0, status="ok", excursion=1e-6, se=None, ladder="dt",
+         settings=None, radius=20):
+    settings = settings or {"dt": dt}
+    return {"base": "A_R20", "model": "A", "base_scene": json.dumps({"radius": radius}), "ladder": ladder,
+            "knob": "dt", "value": dt, "settings": json.dumps(settings), "tunable": True,
+            "temperature": temperature, "impact_velocity": v, "samples": 1, "finished": 1, "status": status,
+            "cor": None if status != "ok" else 0.9, "cor_reference": 0.9,
+            "cor_error": None if status != "ok" else error, "cor_error_se": se,
+            "contact_time_error": None if status != "ok" else error * 10,
+            "max_force_error": None if status != "ok" else error, "energy_excursion": excursion,
+            "wall_seconds": seconds, "work": 1, "work_unit": "point-steps", "steps": 1,
+            "reference": json.dumps({"dt": 8e-4})}
+
+
+def _write(path, rows):
+    with path.open("w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=COLUMNS)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: ("" if row.get(k) is None else row[k]) for k in COLUMNS})
+    tolerance._table.cache_clear()
+    return path
+
+
+@pytest.fixture
+def table(tmp_path):
+    rows = []
+    for v in (0.01, 0.1):
+        rows += [_row(v, 1.6e-3, 1e-8, 4.0), _row(v, 6.4e-3, 1e-6, 1.0), _row(v, 2.56e-2, 2e-4, 0.3),
+                 _row(v, 5.12e-2, 3e-3 if v == 0.1 else 1e-4, 0.2)]
+    rows.append(_row(0.01, 0.08, None, 0.1, status="unstable"))
+    rows.append(_row(0.1, 0.08, 1e-4, 0.1))
+    for v in (0.01, 0.1):
+        rows += [_row(v, 6.4e-3, 0.01, 1.5, temperature=0.03, excursion=5e-5, se=0.02),
+                 _row(v, 2.56e-2, 0.01, 0.5, temperature=0.03, excursion=4e-4, se=0.02),
+                 _row(v, 5.12e-2, 0.2, 0.3, temperature=0.03, excursion=2e-3, se=0.02)]
+    return _write(tmp_path / "calibration.csv", rows)
+
+
+def scene(**changes):
+    return Scene(**({"model": "A", "radius": 20, "impact_velocity": 0.05} | changes))
+
+
+def test_parse_tolerance_reads_a_bare_error_as_the_cor():
+    assert tolerance.parse_tolerance("1e-3") == tolerance.Tolerance("cor", 1e-3)
+    assert tolerance.parse_tolerance("contact_time=2e-3") == tolerance.Tolerance("contact_time", 2e-3)
+    for bad in ("0", "-1e-3", "nan", "2", "speed=1e-3", "cor=", "x"):
+        with pytest.raises(SceneError):
+            tolerance.parse_tolerance(bad)
+
+
+def test_the_cheapest_setting_whose_doubled_error_at_both_neighbours_fits_is_chosen(table):
+    # at 0.05 c the neighbours are 0.01 and 0.1: dt 0.0512 is off by 3e-3 at 0.1 c, so 0.0256
+    choice = tolerance.choose(scene(), "1e-3", table)
+    assert choice.settings == {"dt": 2.56e-2} and not choice.fallback
+    assert choice.predicted_error == pytest.approx(4e-4)
+    assert choice.calibrated_velocities == [0.01, 0.1]
+    # tighter: the safety factor 2 excludes 0.0256 (2 x 2e-4 > 1e-4)
+    assert tolerance.choose(scene(), "1e-4", table).settings == {"dt": 6.4e-3}
+    # another measure: contact-time errors are ten times larger in this table
+    assert tolerance.choose(scene(), "contact_time=1e-4", table).settings == {"dt": 6.4e-3}
+    assert tolerance.choose(scene(), "contact_time=1e-5", table).settings == {"dt": 1.6e-3}
+
+
+def test_a_setting_that_stopped_at_a_neighbouring_velocity_is_never_chosen(table):
+    # dt 0.08 has the smallest cost and error 1e-4 at 0.1 c but went unstable at 0.01 c
+    assert tolerance.choose(scene(), "1e-2", table).settings == {"dt": 5.12e-2}
+    assert tolerance.choose(scene(impact_velocity=0.1), "1e-2", table).settings == {"dt": 0.08}
+
+
+def test_at_finite_temperature_the_energy_excursion_bounds_the_error(table):
+    # 0.0256's thermal excursion 4e-4 doubles to 8e-4; 0.0512's 2e-3 is out
+    choice = tolerance.choose(scene(temperature=0.02, seed=3), "1e-3", table)
+    assert choice.settings == {"dt": 2.56e-2} and choice.calibrated_temperature == 0.03
+    assert choice.predicted_error == pytest.approx(8e-4) and "energy excursion" in choice.note
+    assert tolerance.choose(scene(temperature=0.02), "5e-4", table).settings == {"dt": 6.4e-3}
+
+
+def test_inconsistent_sample_means_rule_a_setting_out(tmp_path):
+    rows = [_row(0.1, dt, 1e-6, cost) for dt, cost in ((6.4e-3, 1.0), (2.56e-2, 0.3))]
+    rows += [_row(0.1, 6.4e-3, 0.01, 1.0, temperature=0.03, se=0.01),
+             _row(0.1, 2.56e-2, 0.08, 0.3, temperature=0.03, se=0.01)]   # 8 standard errors off
+    table = _write(tmp_path / "c.csv", rows)
+    assert tolerance.choose(scene(impact_velocity=0.1, temperature=0.03), "1e-3", table).settings == {"dt": 6.4e-3}
+
+
+def test_outside_the_calibrated_range_the_paper_settings_run_and_say_so(table, capsys):
+    for outside in (scene(impact_velocity=0.3), scene(temperature=0.05), scene(radius=10)):
+        tuned, choice = tolerance.apply(outside, "1e-3", (), table)
+        assert choice.fallback and choice.settings == {} and tuned == outside
+        assert "paper's settings" in capsys.readouterr().err
+    # a larger disk than the calibrated one is covered (model A's rule)
+    assert not tolerance.choose(scene(radius=40), "1e-3", table).fallback
+
+
+def test_an_unreachable_tolerance_runs_the_paper_settings_and_a_hand_set_step_is_refused(table, capsys):
+    tuned, choice = tolerance.apply(scene(), "1e-12", (), table)
+    assert choice.fallback and tuned == scene() and choice.predicted_error == pytest.approx(2e-8)
+    assert "no calibrated setting reaches cor=1e-12" in capsys.readouterr().err
+    with pytest.raises(SceneError, match="do not set it as well"):
+        tolerance.apply(scene(dt=3.2e-3), "1e-3", {"dt"}, table)
+
+
+def test_the_record_keeps_the_choice_and_the_curve_label_ignores_it(table, tmp_path):
+    tuned, choice = tolerance.apply(scene(), "1e-4", (), table)
+    assert tuned.dt == 6.4e-3
+    record = run_impact(Scene(model="A", radius=4, impact_velocity=0.05, dt=tuned.dt), tmp_path / "r.json",
+                        choice=choice)
+    back = load_record(tmp_path / "r.json")
+    assert back.tolerance["settings"] == choice.settings
+    assert back.tolerance["predicted_error"] == choice.predicted_error
+    assert back.tolerance["calibration_sha256"] == choice.table_sha256
+    assert back.params["dt"] == tuned.dt
+    assert back.curve_params["dt"] == Scene(model="A", impact_velocity=0.1).dt
+    assert back.tolerance_text == "cor=0.0001"
+    assert record.cor == back.cor
+
+
+def test_the_command_line_refuses_dt_with_tolerance(table, capsys):
+    code = main(["impact", "--model", "A", "--radius", "4", "--velocity", "0.1", "--dt", "0.01",
+                 "--tolerance", "1e-3", "--calibration", str(table)])
+    assert code == 2 and "do not set it as well" in capsys.readouterr().err
+    code = main(["impact", "--model", "A", "--radius", "4", "--velocity", "0.1", "--calibration", str(table)])
+    assert code == 2
+
+
+def test_a_calibration_point_measures_errors_and_reports_a_stopped_run_as_stopped():
+    ladder = Ladder("dt", (0.0064, 0.5), {"dt": 0.0016}, {}, True)
+    point = Point("A_R4", {"model": "A", "radius": 4}, 0.0, 0.1, (1,), (ladder,))
+    ok, blown = run_point(point)
+    assert ok["status"] == "ok" and 0 <= ok["cor_error"] < 1e-3 and ok["work_unit"] == "point-steps"
+    assert ok["work"] == ok["steps"] * 61 and ok["wall_seconds"] > 0
+    assert blown["status"] in ("unstable", "not_over") and blown["cor_error"] is None
+
+
+def test_the_plan_of_the_config_checks_every_scene():
+    section = {"bases": [{"name": "A4", "scene": {"model": "A", "radius": 4}, "velocities": [0.1],
+                          "thermal": {"temperatures": [0.03], "velocities": [0.1], "samples": 2,
+                                      "reference": {"dt": 3.2e-3}, "values": {"dt": [6.4e-3]}},
+                          "ladders": [{"knob": "dt", "reference": 8e-4, "values": [1.6e-3], "tunable": True},
+                                      {"knob": "table_points", "reference": {"wall_form": "lepton"},
+                                       "values": [501]}]}]}
+    plan = calibration.build_plan(section)
+    assert [p.name for p in plan] == ["A4_T0_v0.1", "A4_T0.03_v0.1"]
+    cold, warm = plan
+    assert len(cold.ladders) == 2 and len(warm.ladders) == 1 and warm.seeds == (1, 2)
+    assert warm.ladders[0].values == (6.4e-3,) and warm.ladders[0].reference == {"dt": 3.2e-3}
+    assert Point.from_json(warm.to_json()) == warm
+    section["bases"][0]["ladders"][0]["values"] = [-1.0]
+    with pytest.raises(SceneError, match="calibration base A4"):
+        calibration.build_plan(section)
