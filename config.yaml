@@ -17,7 +17,7 @@ profiles:
       velocities: [0.005, 0.02, 0.1, 0.2]
       models:                      # the first minus the last is the summary's difference
         - {model: A, radius: 6}
-        - {model: B, modes: 437}
+        - {model: B, modes: 437, tolerance: 1.0e-5}   # its time step from results/calibration
     force_vs_compression:          # figure 2, T = 0
       velocities: [0.01, 0.001]
       models:
@@ -69,8 +69,12 @@ profiles:
       low_velocities: [0.002, 0.005, 0.01]
       samples: 10
       models:
-        - {model: A, radius: 20}
+        - {model: A, radius: 20, thermal: {dt: 3.2e-3, tolerance: null}}   # see below
         - {model: B, modes: 437, tolerance: 1.0e-4}    # claim 11 quotes B's changes of 4e-4 to 9e-4
+      # Model A's T > 0 samples keep twice the paper's step: the hot disk is chaotic, so the
+      # calibration bounds the step's bias of a sample mean statistically (3 samples a point),
+      # and at 1e-3 that bound admits no larger step (results/calibration, tolerance.bias_bound;
+      # at 0.002c, T = 0.03 the bias is resolved: 31 +- 15 dt^2, 3e-4 at this step).
       deformed_example: {model: A, radius: 20, temperature: 0.03, velocity: 0.22, seed: 1, tolerance: null}   # the seed's figure 6(a), at the paper's step: a hot disk is chaotic, another step is another disk
     a_vs_b:
       tolerance: 1.0e-4            # the knob effects quoted are 1e-3 and more

@@ -278,7 +278,8 @@ def figure_pareto(rows, png_path):
             fig.legend(handles, labels, loc="outside lower center", ncol=min(4, len(handles)), fontsize=8)
         caption = ("Figure 8: cost against COR error of every calibrated setting, a curve per ladder; each "
                    "ladder's error is against that ladder's reference (a ladder run at a fixed dt is compared "
-                   "at that dt). Dashed: the Pareto front over all curves of a panel; dotted: the 1e-3 and 1e-5 "
+                   "at that dt). Dashed: the Pareto front over the time-step ladders of a panel (the ladders "
+                   "--tolerance chooses from, each against the converged reference); dotted: the 1e-3 and 1e-5 "
                    "levels. Stopped runs are not shown.")
         if any_zero:
             caption += f" Errors of 0 (bit-identical to the reference) are drawn at {ERROR_FLOOR:g}."
@@ -305,7 +306,9 @@ def _pareto_panel(ax, rows, temperature, velocity, styles):
     paper = [(r["wall_seconds"], max(r["cor_error"], ERROR_FLOOR)) for r in here if is_paper_row(r)]
     if paper:
         ax.plot(*zip(*paper), "o", ms=11, mfc="none", mec="k", mew=1.3, label=PAPER)
-    front = pareto_front([(r["wall_seconds"], max(r["cor_error"], ERROR_FLOOR)) for r in here])
+    # the front over the tunable (time-step) ladders: their reference is the converged one, while
+    # a ladder at a fixed step (table points, quadrature, modes) leaves that step's error out
+    front = pareto_front([(r["wall_seconds"], max(r["cor_error"], ERROR_FLOOR)) for r in here if r["tunable"]])
     if front:
         cost, error = zip(*front)
         ax.step(cost, error, where="post", color="k", ls="--", lw=1, label=FRONT)

@@ -18,8 +18,22 @@ STYLE = {"figure.dpi": 110, "font.size": 10, "axes.grid": True, "grid.alpha": 0.
          "legend.frameon": False}
 
 
-def save(fig, png_path):
-    """Write `fig` to png_path and the same name with .pdf."""
+def settings_note(rows):
+    """One line saying how the time steps of `rows` (table rows) were chosen: per curve
+    family, the --tolerance it ran with, or the entry's own settings."""
+    by_tolerance = defaultdict(set)
+    for row in rows:
+        by_tolerance[row.get("tolerance") or ""].add(row["curve"].split(" dt=")[0])
+    parts = [f"{', '.join(sorted(curves))}: --tolerance {tolerance}" if tolerance else
+             f"{', '.join(sorted(curves))}: their own settings" for tolerance, curves in sorted(by_tolerance.items())]
+    return "time steps: " + "; ".join(parts) + " (results/calibration)"
+
+
+def save(fig, png_path, rows=None):
+    """Write `fig` to png_path and the same name with .pdf; rows: the table rows it shows,
+    whose settings_note goes at its foot."""
+    if rows:
+        fig.text(0.5, -0.02, settings_note(rows), ha="center", va="top", fontsize=7, color="0.3", wrap=True)
     png_path = Path(png_path)
     png_path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(png_path, bbox_inches="tight")
@@ -49,7 +63,7 @@ def figure_cor_vs_velocity(rows, png_path):
         ax.set_ylabel("coefficient of restitution $e$")
         ax.set_title("COR at $T = 0$")
         ax.legend()
-        save(fig, png_path)
+        save(fig, png_path, rows)
 
 
 def figure_force_vs_compression(rows, png_path):
@@ -79,7 +93,7 @@ def figure_force_vs_compression(rows, png_path):
             ax.set_ylabel("wall force $F/(YR)$")
             ax.set_title(f"$v = {velocity:g}\\,c$, $e = {first['cor']:.4f}$")
             ax.legend(fontsize=8)
-        save(fig, png_path)
+        save(fig, png_path, rows)
 
 
 def figure_contact_time(rows, theory_rows, fit, png_path):
@@ -110,7 +124,7 @@ def figure_contact_time(rows, theory_rows, fit, png_path):
         ax.set_xlabel("impact velocity $v/c$")
         ax.set_ylabel(r"contact time $\tau c/R$")
         ax.legend(fontsize=8)
-        save(fig, png_path)
+        save(fig, png_path, rows)
 
 
 def figure_cor_vs_scaled_velocity(rows, critical_rows, png_path):
@@ -155,7 +169,7 @@ def figure_cor_vs_scaled_velocity(rows, critical_rows, png_path):
                 ax.set_xlabel("impact velocity $v/c$")
                 ax.set_title(f"{labels[model]} (no critical velocity)")
         fig.tight_layout()
-        save(fig, png_path)
+        save(fig, png_path, rows)
 
 
 def figure_critical_velocity(critical_rows, fits, png_path):
@@ -259,4 +273,4 @@ def figure_a_vs_b(rows, png_path):
             ax.set_ylabel("COR $e$")
             ax.legend(fontsize=7)
         fig.tight_layout()
-        save(fig, png_path)
+        save(fig, png_path, rows)

@@ -37,7 +37,9 @@ class ModalSystem:
 
     mass (M), radius (R), omega and modal_mass per mode, coupling T (harmonics x modes,
     rim.harmonic_coupling), rim_radial C per mode, quadrature (rim.RimQuadrature),
-    wall_decay a (1/R), wall_strength V0 (Y R^2 per radian).
+    wall_decay a (1/R), wall_strength V0 (Y R^2 per radian); for wall_forces, T with the
+    constants of the exponent and of the force folded in: exponent_coupling = a T and
+    force_coupling = -a V0 w T^T (modes x harmonics, w the quadrature weight).
     """
 
     mass: float
@@ -45,7 +47,8 @@ class ModalSystem:
     omega: np.ndarray
     modal_mass: np.ndarray
     coupling: np.ndarray
-    coupling_t: np.ndarray
+    exponent_coupling: np.ndarray
+    force_coupling: np.ndarray
     rim_radial: np.ndarray
     quadrature: rim.RimQuadrature
     wall_decay: float
@@ -71,11 +74,14 @@ def build_system(table, wall_decay, wall_strength, half_width, spacing=None, rad
     if spacing is None:
         spacing = rim.default_spacing(wall_decay, coupling.shape[0], radius)
     quadrature = rim.rim_quadrature(half_width, coupling.shape[0], spacing)
+    wall_decay, wall_strength = float(wall_decay), float(wall_strength)
     return ModalSystem(
         mass=mass, radius=radius, omega=np.asarray(table.omega, float),
         modal_mass=mass * np.asarray(table.mass_factor, float), coupling=coupling,
-        coupling_t=np.ascontiguousarray(coupling.T), rim_radial=np.asarray(table.rim_radial, float),
-        quadrature=quadrature, wall_decay=float(wall_decay), wall_strength=float(wall_strength))
+        exponent_coupling=wall_decay * coupling,
+        force_coupling=np.ascontiguousarray(-(wall_decay * wall_strength * quadrature.weight) * coupling.T),
+        rim_radial=np.asarray(table.rim_radial, float), quadrature=quadrature,
+        wall_decay=wall_decay, wall_strength=wall_strength)
 
 
 def rim_harmonics(q, system):
@@ -104,17 +110,23 @@ def wall_energy(y0, q, system):
 def wall_forces(y0, q, system):
     """(V, F0, FQ, edge share): the wall energy, -dV/dy0, -dV/dQ and the window-end share.
 
-    FQ_m = -a V0 w sum_points exp(-a y) cos(j phi) T_jm; edge share = integrand in the two
-    end points over the whole sum (rim.EDGE_TOLERANCE bounds it).
+    The exponent -a y(phi) = sum_j b_j cos j phi with b = a (T Q + R e_1 - y0 e_0); the
+    density exp(-a y) at the points phi >= 0 (the rim is even in phi) gives the moments
+    m_j = sum over all points exp(-a y) cos(j phi), so V = V0 w m_0, F0 = a V and
+    FQ_m = -a V0 w (T^T m)_m; edge share = integrand in the two end points over the whole
+    sum (rim.EDGE_TOLERANCE bounds it). Five array operations: the loop's cost is theirs.
     """
     quad = system.quadrature
-    density = np.exp(-system.wall_decay * (y0 - quad.cosines @ rim_harmonics(q, system)))
-    total = float(density.sum())
+    exponent = system.exponent_coupling.dot(q)
+    exponent[1] += system.wall_decay * system.radius
+    exponent[0] -= system.wall_decay * y0
+    density = quad.mirrored.dot(exponent)
+    np.exp(density, out=density)
+    moments = density.dot(quad.mirror_weighted)
+    total = float(moments[0])
     energy = system.wall_strength * quad.weight * total
-    force_q = -(system.wall_decay * system.wall_strength * quad.weight) * (
-        system.coupling_t @ (density @ quad.cosines))
-    edge = (density[0] + density[-1]) / total if total > 0 else 0.0
-    return energy, system.wall_decay * energy, force_q, edge
+    edge = 2.0 * float(density[-1]) / total if total > 0 else 0.0
+    return energy, system.wall_decay * energy, system.force_coupling.dot(moments), edge
 
 
 def internal_energy(q, p, system):

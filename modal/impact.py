@@ -25,7 +25,7 @@ def run_modal_impact(scene, verbose=False, table=None):
     stop_energy = scene.gap_tolerance * 0.5 * mass * scene.impact_velocity**2
     probe = hamiltonian.build_system(table, scene.wall_decay, scene.wall_strength, 0.1)
     q0, p0 = thermal.thermal_modes(scene.temperature, probe, scene.seed)
-    estimate = rim.quasistatic_compression(scene.impact_velocity, mass, table.sigma)
+    estimate = rim.compression_estimate(scene.impact_velocity, mass, table.sigma)
     roughness = _thermal_roughness(q0, p0, probe, table)
     half_width = rim.window_half_width(estimate, roughness, scene.wall_decay)
     margin = roughness if scene.temperature > 0 else 0.0
@@ -154,13 +154,16 @@ def _rim_configuration(table, q_initial, q_final, radius):
     u_r e_r + u_phi e_phi with u_r = sum Q C cos n phi, u_phi = sum Q S sin n phi.
     """
     phi = np.linspace(-math.pi, math.pi, RIM_POINTS, endpoint=False)
-    n = table.n[:, None]
+    orders = np.arange(int(table.n.max()) + 1 if len(table) else 1)[:, None]
+    # cos n phi and sin n phi of each mode, as rows of one table per order n (the same
+    # numbers as evaluating them mode by mode, at a few percent of the cost)
+    cos_n, sin_n = np.cos(orders * phi)[table.n], np.sin(orders * phi)[table.n]
+    e_r = np.stack([np.sin(phi), -np.cos(phi)], axis=1)
+    e_phi = np.stack([np.cos(phi), np.sin(phi)], axis=1)
 
     def points(q):
-        u_r = (q * table.rim_radial) @ np.cos(n * phi)
-        u_phi = (q * table.rim_tangential) @ np.sin(n * phi)
-        e_r = np.stack([np.sin(phi), -np.cos(phi)], axis=1)
-        e_phi = np.stack([np.cos(phi), np.sin(phi)], axis=1)
+        u_r = (q * table.rim_radial) @ cos_n
+        u_phi = (q * table.rim_tangential) @ sin_n
         return (radius + u_r)[:, None] * e_r + u_phi[:, None] * e_phi
 
     return Configuration(points(q_initial), points(q_final), radius=radius)

@@ -116,18 +116,30 @@ def make_step(system, dt, weights=YOSHIDA4, wall_forces=wall_forces):
 
     wall is wall_forces at `state`; passing it on saves one wall-force evaluation a step.
     The same kick and free_flow as composition_step, with adjacent half kicks merged and the
-    free rotations computed once: a step agrees with composition_step to round-off.
+    free rotations computed once: a step agrees with composition_step to round-off. The
+    loop does their arithmetic, operation for operation, on plain local arrays and builds
+    one State at the end (the calls and States in between cost a fifth of a step).
     """
     kick_lengths, drift_lengths = stage_lengths(dt, weights)
     rotations = [free_rotation(system, tau) for tau in drift_lengths]
     stages = list(zip(kick_lengths, drift_lengths, rotations))
-    last_kick = kick_lengths[-1]
+    last_kick, inverse_mass = kick_lengths[-1], 1.0 / system.mass
 
     def step(state, wall):
-        for kick_length, drift_length, rotation in stages:
-            state = free_flow(kick(state, kick_length, wall), drift_length, system, rotation)
-            wall = wall_forces(state.y0, state.q, system)
-        return kick(state, last_kick, wall), wall
+        y0, p0, q, p = state
+        for kick_length, drift_length, (cos, sin_over_stiffness, sin_times_stiffness) in stages:
+            kicked = kick_length * wall[2]  # kick
+            kicked += p
+            p0 = p0 + kick_length * wall[1]
+            q_new = cos * q  # free_flow
+            q_new += sin_over_stiffness * kicked
+            p = cos * kicked
+            p -= sin_times_stiffness * q
+            q, y0 = q_new, y0 + drift_length * p0 * inverse_mass
+            wall = wall_forces(y0, q, system)
+        p_new = last_kick * wall[2]
+        p_new += p
+        return _new_state((y0, p0 + last_kick * wall[1], q, p_new)), wall
 
     return step
 

@@ -41,6 +41,9 @@ class ModalModel(Model):
     def wall_strength_unit(self):
         return "Y R^2 per radian of rim"
 
+    def convergence_order(self, settings):
+        return {"yoshida4": 4, "strang": 2, "rk4": 4}[settings.get("integrator", self.knob("integrator").default)]
+
     def work(self, record):
         return record.settings["mode_count"], "mode-steps"
 

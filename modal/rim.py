@@ -33,11 +33,12 @@ EDGE_TOLERANCE, else the run is redone on a wider window.
 """
 
 from dataclasses import dataclass
+import functools
 import math
 
 import numpy as np
 
-from ..hertz import quasistatic_compression  # noqa: F401 (re-exported: the window's estimate)
+from ..hertz import quasistatic_compression
 
 # Quadrature spacing: the undeformed integrand exp(-a R (1 - cos phi)) has width 1/sqrt(a R)
 # and the rim carries harmonics up to n_max + 1. Measured (1189 modes, v = 0.01 .. 0.2 c): the
@@ -51,13 +52,21 @@ EDGE_TOLERANCE = 1e-10        # largest share of the wall integral allowed in th
 
 @dataclass(frozen=True)
 class RimQuadrature:
-    """Midpoint rule on |phi| <= half_width: points phi, one weight, cos(j phi) table."""
+    """Midpoint rule on |phi| <= half_width: points phi, one weight, cos(j phi) table.
+
+    The rim height is a cosine series, even in phi, and the points lie symmetric about 0, so
+    the wall integral only needs the points with phi >= 0: mirrored is their cos(j phi)
+    table, mirror_weighted the same rows times how many points each stands for (2; 1 for
+    phi = 0 itself, the middle of an odd count).
+    """
 
     half_width: float
     spacing: float
     phi: np.ndarray
     weight: float
-    cosines: np.ndarray  # (points, harmonics)
+    cosines: np.ndarray          # (points, harmonics)
+    mirrored: np.ndarray         # (points with phi >= 0, harmonics)
+    mirror_weighted: np.ndarray  # (points with phi >= 0, harmonics)
 
     @property
     def points(self):
@@ -88,7 +97,20 @@ def rim_quadrature(half_width, harmonics, spacing):
     weight = 2.0 * half_width / count
     phi = -half_width + weight * (np.arange(count) + 0.5)
     cosines = np.cos(np.outer(phi, np.arange(harmonics)))
-    return RimQuadrature(half_width, weight, phi, weight, cosines)
+    middle = count // 2  # phi[middle:] >= 0, phi[middle] = 0 for an odd count
+    mirrored = np.ascontiguousarray(cosines[middle:])
+    stands_for = np.full(len(mirrored), 2.0)
+    stands_for[0] = 1.0 if count % 2 else 2.0
+    return RimQuadrature(half_width, weight, phi, weight, cosines, mirrored,
+                         np.ascontiguousarray(stands_for[:, None] * mirrored))
+
+
+@functools.lru_cache(maxsize=256)
+def compression_estimate(impact_velocity, mass, sigma):
+    """quasistatic_compression(impact_velocity, mass, sigma), the window's estimate (R), kept
+    for the process: it costs ~10 ms (a root of the Hertz work over roots of the Hertz law)
+    and a sweep's seeds share it."""
+    return quasistatic_compression(impact_velocity, mass, sigma)
 
 
 def window_half_width(compression, roughness, wall_decay, radius=1.0):

@@ -117,6 +117,9 @@ class LatticeModel(Model):
             return value >= calibrated
         return super().calibration_covers(name, calibrated, value)
 
+    def convergence_order(self, settings):
+        return 2  # velocity Verlet
+
     def work(self, record):
         return record.settings["n_points"], "point-steps"
 

@@ -141,6 +141,11 @@ class Model:
             return abs(calibrated - value) <= 1e-12 * max(abs(calibrated), abs(value), 1e-300)
         return calibrated == value
 
+    def convergence_order(self, settings):
+        """The order p of the integrator `settings` (a scene's knobs and dt, or part of them)
+        select: its error shrinks as dt^p. Default: None (unknown)."""
+        return None
+
     def work(self, record):
         """(count, unit) of the work per time step of a run: steps x count is its cost in the
         calibration (points for a lattice, modes for a modal model). Default: (1, 'steps')."""

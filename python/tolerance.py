@@ -12,14 +12,15 @@ reference and the cost per impact. For a scene and a tolerance TOL on a measure:
    bracketing velocities. Outside that range: the paper's settings, said on stderr.
 3. For each tunable ladder value, the predicted error
        safety x max(error at the bracketing rows).
-   At T = 0 the error is the requested measure's. At T > 0 it is the rows' largest energy
-   excursion: the per-sample COR of a hot disk is chaotic (a changed step changes each
-   trajectory, and so does a T = 0 plastic impact), so what a step can bias is the ensemble
-   mean, and a symplectic integrator samples the dynamics of a shadow Hamiltonian whose
-   distance from the true one is what the energy excursion measures. The rows' sample means
-   must also agree with the reference's within three standard errors, and every sample must
-   have finished. Any bracketing row that stopped (unstable, contact not over) rules the
-   value out.
+   At T = 0 the error is the requested measure's. At T > 0 the per-sample COR of a hot disk
+   is chaotic (a changed step changes each trajectory), so what a step can change is the
+   bias of the sample mean. It grows as dt^p (p the integrator's order): the difference of
+   the sample means from the reference's, fitted as b (dt^p - dt_ref^p) over the whole ladder
+   at each calibrated (T, v) (bias_bound), bounds it by (|b| + 2 sigma_b) dt^p, for every
+   ladder value and for the thermal reference itself. The energy excursion is no bound: at
+   0.002c and T = 0.03 a step with excursion 2.5e-4 moved the mean COR by 1.2e-2 (the slow
+   disk's COR is a small difference of large thermal momenta). Any bracketing row that
+   stopped (unstable, contact not over) rules the value out.
 4. The cheapest value (mean wall seconds at the bracketing rows) whose prediction is <= TOL.
    None (an ill-conditioned scene, e.g. a plastic impact whose COR moves by 1e-2 between the
    paper's step and half of it): the paper's settings, said on stderr.
@@ -33,6 +34,7 @@ a random 5 % of the paper profile at the paper's settings and checks the promise
 from dataclasses import dataclass, field
 import functools
 import hashlib
+import math
 from pathlib import Path
 import sys
 
@@ -41,7 +43,6 @@ from .models import SceneError, is_number
 
 DEFAULT_TABLE = Path(__file__).resolve().parents[1] / "results" / "calibration" / "calibration.csv"
 DEFAULT_SAFETY = 2.0
-CONSISTENCY_SE = 3.0  # T > 0: sample means must agree with the reference within this many SE
 # Scene fields that say what is simulated at which cost, never how accurately.
 _FREE_FIELDS = {"impact_velocity", "temperature", "seed", "sample_every", "max_steps"}
 
@@ -165,15 +166,17 @@ def choose(scene, tolerance, table=DEFAULT_TABLE, safety=DEFAULT_SAFETY):
             reasons.append(f"{base} at T/T0 = {calibrated_temperature:g} is calibrated for v/c in "
                            f"[{min(r['impact_velocity'] for r in at):g}, {max(r['impact_velocity'] for r in at):g}]")
             continue
+        if calibrated_temperature > 0:
+            candidates += _thermal_candidates(spec, base, at, velocities, calibrated_temperature, safety)
+            continue
         for ladder, settings_key in sorted({(r["ladder"], _key(r["settings"])) for r in at}, key=str):
             needed = [r for r in at if r["ladder"] == ladder and _key(r["settings"]) == settings_key
                       and r["impact_velocity"] in velocities]
-            prediction = _prediction(needed, len(velocities), error_column, calibrated_temperature > 0)
-            if prediction is None:
+            if len(needed) != len(velocities) or any(r["status"] != "ok" or r[error_column] is None for r in needed):
                 continue
             cost = sum(r["wall_seconds"] for r in needed) / len(needed)
-            candidates.append((safety * prediction, cost, base, ladder, needed[0]["settings"], velocities,
-                               calibrated_temperature))
+            candidates.append((safety * max(r[error_column] for r in needed), cost, base, ladder,
+                               needed[0]["settings"], velocities, calibrated_temperature))
     if not candidates:
         note = ("no calibration covers this scene (" + "; ".join(reasons or ["no base for its model"])
                 + "): running at the paper's settings")
@@ -201,24 +204,57 @@ def choose(scene, tolerance, table=DEFAULT_TABLE, safety=DEFAULT_SAFETY):
                   **common)
 
 
-def _prediction(rows, count, error_column, thermal):
-    """The largest error over the bracketing rows, or None if one is missing or stopped.
-
-    T = 0: the requested measure's error. T > 0: the largest energy excursion, and None
-    unless every sample finished and the sample means agree with the reference's within
-    CONSISTENCY_SE standard errors.
-    """
-    if len(rows) != count or any(r["status"] != "ok" for r in rows):
+def bias_bound(rows, order, reference):
+    """(b, upper) of the time-step bias of a sample-mean COR at one (T, v): the weighted fit
+    mean(dt) - mean(dt_ref) = b (dt^p - dt_ref^p) over the ladder's finished rows (weights 1/SE^2,
+    p the integrator's order), and upper = |b| + 2 sigma_b (sigma_b scaled up by the fit's
+    reduced chi^2 when above 1). The bias of a setting against the converged ensemble is then
+    at most upper x dt^p. None without two rows with a standard error."""
+    points = [(r["value"] ** order - reference ** order, r["cor"] - r["cor_reference"], r["cor_error_se"])
+              for r in rows if r["status"] == "ok" and r["cor_error_se"]]
+    if len(points) < 2:
         return None
-    if not thermal:
-        errors = [r[error_column] for r in rows]
-        return None if None in errors else max(errors)
-    for r in rows:
-        if r["cor_error"] is None or r["energy_excursion"] is None:
-            return None
-        if r["cor_error_se"] is not None and r["cor_error"] > CONSISTENCY_SE * r["cor_error_se"] + 1e-12:
-            return None
-    return max(r["energy_excursion"] for r in rows)
+    weight = sum(x * x / se ** 2 for x, _, se in points)
+    b = sum(x * y / se ** 2 for x, y, se in points) / weight
+    chi2 = sum((y - b * x) ** 2 / se ** 2 for x, y, se in points) / (len(points) - 1)
+    return b, abs(b) + 2 * max(1.0, math.sqrt(chi2)) / math.sqrt(weight)
+
+
+def _thermal_candidates(spec, base, rows, velocities, temperature, safety):
+    """Candidates at T > 0: each time-step ladder's values and its reference, predicted from the
+    bias fit at every bracketing velocity (rows of other knobs: |difference| + 2 SE)."""
+    candidates = []
+    for ladder in sorted({r["ladder"] for r in rows}):
+        mine = [r for r in rows if r["ladder"] == ladder]
+        reference = mine[0]["reference"]
+        order = spec.convergence_order(mine[0]["settings"]) if mine[0]["knob"] == "dt" else None
+        bounds = {}
+        for v in velocities:
+            at_v = [r for r in mine if r["impact_velocity"] == v]
+            fit = bias_bound(at_v, order, reference["dt"]) if order else None
+            bounds[v] = None if fit is None else fit[1]
+        options = [(r["settings"], r["value"]) for r in mine]
+        options = list({_key(s): (s, value) for s, value in options}.values())
+        for settings, value in options + ([(reference, reference.get(mine[0]["knob"]))] if order else []):
+            needed = [r for r in mine if _key(r["settings"]) == _key(settings) and r["impact_velocity"] in velocities]
+            is_reference = settings is reference
+            if not is_reference and (len(needed) != len(velocities) or any(r["status"] != "ok" for r in needed)):
+                continue
+            if order:
+                if any(bounds[v] is None for v in velocities):
+                    continue
+                prediction = max(bounds[v] for v in velocities) * value ** order
+            else:
+                if any(r["cor_error"] is None or r["cor_error_se"] is None for r in needed):
+                    continue
+                prediction = max(r["cor_error"] + 2 * r["cor_error_se"] for r in needed)
+            if is_reference:  # not in the table: it costs about what its step says against the ladder's
+                finished = [r for r in mine if r["status"] == "ok" and r["impact_velocity"] in velocities]
+                cost = max(r["wall_seconds"] * r["value"] / value for r in finished) if finished else math.inf
+            else:
+                cost = sum(r["wall_seconds"] for r in needed) / len(needed)
+            candidates.append((safety * prediction, cost, base, ladder, dict(settings), velocities, temperature))
+    return candidates
 
 
 def _is_default(spec, settings):

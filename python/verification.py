@@ -5,8 +5,8 @@ at the paper's settings, and check that each study kept the tolerance it promise
     python -m diskimpact.verification table P0.json P1.json --out verification.csv
     python -m diskimpact.verification check verification.csv     # exit 1 if a study failed
 
-The share is of every record under RUNS_FOLDER (0.05: 5 %), drawn among the tuned ones (a
-record made at the paper's settings would rerun to itself). For a T = 0 record the
+The share is of each study's records under RUNS_FOLDER (0.05: 5 %, at least one), drawn
+among its tuned ones (a record made at the paper's settings would rerun to itself). For a T = 0 record the
 difference is the record's own measure (the COR's absolute difference, or the relative one
 of the contact time or peak force) and must stay within its tolerance. A T > 0 sample is
 chaotic (the paper's time step gives another trajectory), so per study the paired mean
@@ -33,11 +33,20 @@ COLUMNS = ("study", "temperature", "records", "checked", "measure", "tolerance",
 
 
 def picks(runs, fraction, seed):
-    """The record paths to verify: round(fraction x all records), drawn among the tuned ones."""
-    paths = sorted(Path(runs).rglob("*.json"))
-    tuned = [p for p in paths if _tuned(p)]
-    count = min(len(tuned), max(1, round(fraction * len(paths)))) if tuned else 0
-    return sorted(random.Random(seed).sample(tuned, count)), len(paths)
+    """(record paths to verify, how many records there are): per study (the first folder
+    under `runs`), round(fraction x its records), at least one, drawn among its tuned ones."""
+    runs = Path(runs)
+    paths = sorted(runs.rglob("*.json"))
+    studies = {}
+    for path in paths:
+        studies.setdefault(path.relative_to(runs).parts[0], []).append(path)
+    chosen = []
+    generator = random.Random(seed)
+    for study, members in sorted(studies.items()):
+        tuned = [p for p in members if _tuned(p)]
+        count = min(len(tuned), max(1, round(fraction * len(members))))
+        chosen += generator.sample(tuned, count) if tuned else []
+    return sorted(chosen), len(paths)
 
 
 def _tuned(path):
@@ -120,12 +129,16 @@ def write_table(parts, out):
 def check(table):
     with Path(table).open(newline="") as handle:
         rows = list(csv.DictReader(handle))
+    if not rows:
+        print("verification failed: nothing to verify (no record's settings were chosen by --tolerance)",
+              file=sys.stderr)
+        return 1
     failed = [r for r in rows if r["passed"] != "True"]
     for r in failed:
         print(f"verification failed: {r['study']} ({r['temperature']}): difference "
               f"{r['largest_difference'] if r['temperature'] == 'T = 0' else r['mean_difference']} "
               f"exceeds {r['bound']}", file=sys.stderr)
-    return 1 if failed or not rows else 0
+    return 1 if failed else 0
 
 
 def main(argv=None):

@@ -1,6 +1,7 @@
 """Model B's mode solver: roots of the frequency equation, mode shapes, normalisation, cache."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -201,3 +202,68 @@ def test_modal_mass_matches_field_integral(table):
     integral = np.sum((field_r**2 + field_phi**2) * (w * r)[:, None]) * (2 * np.pi / len(phi))
     mass = math.pi  # rho = 1, R = 1
     assert integral == pytest.approx(np.sum(mass * table.mass_factor * q**2), rel=1e-10)
+
+
+def _fresh_cache(monkeypatch, folder):
+    monkeypatch.setenv("DISKIMPACT_CACHE", str(folder))
+    return modes.cache_path(SIGMA, 4, 6.0)
+
+
+@pytest.mark.parametrize("damage", ["garbage", "truncated", "flipped_value", "other_key"])
+def test_stale_or_corrupt_cache_entry_is_rebuilt_not_trusted(tmp_path, monkeypatch, damage):
+    path = _fresh_cache(monkeypatch, tmp_path)
+    good = modes.mode_table(SIGMA, 4, 6.0)
+    stored = dict(np.load(path))
+    if damage == "garbage":
+        path.write_bytes(b"not a table")
+    elif damage == "truncated":
+        path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
+    else:
+        if damage == "flipped_value":
+            stored["kr"] = stored["kr"] * (1 + 1e-12)  # a plausible table, not the one stored
+        else:
+            stored["key"] = np.array(str(stored["key"]).replace(f"v{modes.TABLE_VERSION}-", "v0-"))
+        np.savez(path, **stored)
+    again = modes.mode_table(SIGMA, 4, 6.0)
+    np.testing.assert_array_equal(again.kr, good.kr)
+    np.testing.assert_array_equal(again.amp_a, good.amp_a)
+    with np.load(path) as rewritten:  # replaced by a sound entry, no scratch file left
+        np.testing.assert_array_equal(rewritten["kr"], good.kr)
+        assert str(rewritten["key"]) == modes.cache_key(SIGMA, 4, 6.0)
+    assert [p.name for p in tmp_path.iterdir()] == [path.name]
+
+
+def test_cache_key_holds_every_input_and_the_code_version(tmp_path, monkeypatch):
+    _fresh_cache(monkeypatch, tmp_path)
+    key = modes.cache_key(SIGMA, 4, 6.0)
+    assert modes.code_version() in key and f"v{modes.TABLE_VERSION}-src" in key
+    variants = {modes.cache_path(SIGMA, 4, 6.0), modes.cache_path(0.25, 4, 6.0),
+                modes.cache_path(SIGMA, 5, 6.0), modes.cache_path(SIGMA, 4, 6.5),
+                modes.cache_path(SIGMA, 4, 6.0, step=0.02)}
+    assert len(variants) == 5
+    monkeypatch.setattr(modes, "TABLE_VERSION", modes.TABLE_VERSION + 1)
+    modes.code_version.cache_clear()
+    try:
+        assert modes.cache_key(SIGMA, 4, 6.0) != key
+    finally:
+        monkeypatch.undo()
+        modes.code_version.cache_clear()
+
+
+def test_cache_folder_from_environment(tmp_path, monkeypatch):
+    monkeypatch.delenv("DISKIMPACT_CACHE", raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    assert modes.cache_dir() == tmp_path / "xdg" / "diskimpact"
+    monkeypatch.delenv("XDG_CACHE_HOME")
+    assert modes.cache_dir() == Path.home() / ".cache" / "diskimpact"
+    monkeypatch.setenv("DISKIMPACT_CACHE", str(tmp_path / "mine"))
+    assert modes.cache_dir() == tmp_path / "mine"
+
+
+def test_selected_table_is_kept_read_only_for_the_process():
+    first, again = modes.select_modes(40, SIGMA), modes.select_modes(40, SIGMA)
+    assert first is again
+    with pytest.raises(ValueError):
+        first.kr[0] = 0.0
+    fresh = modes.select_modes(40, SIGMA, use_cache=False)
+    np.testing.assert_array_equal(fresh.kr, first.kr)

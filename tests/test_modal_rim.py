@@ -90,3 +90,36 @@ def test_too_narrow_window_is_widened(monkeypatch):
     assert widened.settings["window_restarts"] >= 1
     assert widened.settings["window_edge_share"] < rim.EDGE_TOLERANCE
     assert widened.cor == pytest.approx(reference.cor, abs=1e-10)
+
+
+@pytest.mark.parametrize("half_width", [0.7, 0.7 + 0.5 * rim.default_spacing(WALL_DECAY, 32)])
+def test_wall_forces_on_the_mirrored_points_equal_the_whole_window(table, contact_state, half_width):
+    """wall_forces uses the points phi >= 0 (the rim is even in phi): against every point
+    of the window, summed directly, for an even and an odd point count."""
+    system = hamiltonian.build_system(table, WALL_DECAY, WALL_STRENGTH, half_width)
+    quad = system.quadrature
+    y0, q = contact_state.y0, contact_state.q
+    density = np.exp(-WALL_DECAY * hamiltonian.rim_height(y0, q, system))
+    force_q = -WALL_DECAY * WALL_STRENGTH * quad.weight * (system.coupling.T @ (quad.cosines.T @ density))
+    energy, force_y, forces, edge = hamiltonian.wall_forces(y0, q, system)
+    assert energy == pytest.approx(WALL_STRENGTH * quad.weight * density.sum(), rel=1e-13)
+    np.testing.assert_allclose(forces, force_q, rtol=1e-12, atol=1e-13 * np.max(np.abs(force_q)))
+    assert edge == pytest.approx((density[0] + density[-1]) / density.sum(), rel=1e-12)
+    assert len(quad.mirrored) == (quad.points + 1) // 2
+    np.testing.assert_allclose(quad.phi[quad.points // 2:], -quad.phi[: (quad.points + 1) // 2][::-1],
+                               atol=1e-15)
+
+
+def test_quadrature_point_counts_even_and_odd():
+    counts = {rim.rim_quadrature(w, 8, 0.01).points % 2 for w in (0.5, 0.505)}
+    assert counts == {0, 1}
+
+
+def test_compression_estimate_is_hertz_kept_per_velocity():
+    from diskimpact import hertz
+
+    rim.compression_estimate.cache_clear()
+    first = rim.compression_estimate(0.07, np.pi, SIGMA)
+    assert first == hertz.quasistatic_compression(0.07, np.pi, SIGMA)
+    assert rim.compression_estimate(0.07, np.pi, SIGMA) == first
+    assert rim.compression_estimate.cache_info().hits == 1

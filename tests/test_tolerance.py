@@ -27,6 +27,13 @@ def _row(v, dt, error, seconds, temperature=0.0, status="ok", excursion=1e-6, se
             "reference": json.dumps({"dt": 8e-4})}
 
 
+def _thermal(v, dt, bias, se, seconds, reference=8e-4, temperature=0.03):
+    row = _row(v, dt, 0.0, seconds, temperature=temperature, se=se)
+    shift = bias * (dt ** 2 - reference ** 2)
+    row.update(cor=0.9 + shift, cor_reference=0.9, cor_error=abs(shift), samples=3, finished=3)
+    return row
+
+
 def _write(path, rows):
     with path.open("w", newline="") as handle:
         writer = csv.DictWriter(handle, fieldnames=COLUMNS)
@@ -45,10 +52,9 @@ def table(tmp_path):
                  _row(v, 5.12e-2, 3e-3 if v == 0.1 else 1e-4, 0.2)]
     rows.append(_row(0.01, 0.08, None, 0.1, status="unstable"))
     rows.append(_row(0.1, 0.08, 1e-4, 0.1))
-    for v in (0.01, 0.1):
-        rows += [_row(v, 6.4e-3, 0.01, 1.5, temperature=0.03, excursion=5e-5, se=0.02),
-                 _row(v, 2.56e-2, 0.01, 0.5, temperature=0.03, excursion=4e-4, se=0.02),
-                 _row(v, 5.12e-2, 0.2, 0.3, temperature=0.03, excursion=2e-3, se=0.02)]
+    for v in (0.01, 0.1):  # T > 0: sample means off by exactly 1 x (dt^2 - dt_ref^2), SE 1e-4
+        rows += [_thermal(v, dt, bias=1.0, se=1e-4, seconds=cost)
+                 for dt, cost in ((6.4e-3, 1.5), (2.56e-2, 0.5), (5.12e-2, 0.3))]
     return _write(tmp_path / "calibration.csv", rows)
 
 
@@ -83,20 +89,28 @@ def test_a_setting_that_stopped_at_a_neighbouring_velocity_is_never_chosen(table
     assert tolerance.choose(scene(impact_velocity=0.1), "1e-2", table).settings == {"dt": 0.08}
 
 
-def test_at_finite_temperature_the_energy_excursion_bounds_the_error(table):
-    # 0.0256's thermal excursion 4e-4 doubles to 8e-4; 0.0512's 2e-3 is out
+def test_at_finite_temperature_the_fitted_step_bias_bounds_the_error(table):
+    rows = [r for r in tolerance.read_table(table) if r["temperature"] > 0 and r["impact_velocity"] == 0.1]
+    b, upper = tolerance.bias_bound(rows, 2, 8e-4)
+    assert b == pytest.approx(1.0) and 1.0 < upper < 1.1
+    # 2 x upper x dt^2: 0.0256 gives 1.4e-3 > 1e-3, so 0.0064
     choice = tolerance.choose(scene(temperature=0.02, seed=3), "1e-3", table)
-    assert choice.settings == {"dt": 2.56e-2} and choice.calibrated_temperature == 0.03
-    assert choice.predicted_error == pytest.approx(8e-4) and "energy excursion" in choice.note
-    assert tolerance.choose(scene(temperature=0.02), "5e-4", table).settings == {"dt": 6.4e-3}
+    assert choice.settings == {"dt": 6.4e-3} and choice.calibrated_temperature == 0.03
+    assert choice.predicted_error == pytest.approx(2 * upper * 6.4e-3 ** 2)
+    assert tolerance.choose(scene(temperature=0.02), "5e-3", table).settings == {"dt": 2.56e-2}
+    # below every ladder value's bound: the thermal reference itself (it costs 8x the 0.0064 run)
+    assert tolerance.choose(scene(temperature=0.02), "1e-5", table).settings == {"dt": 8e-4}
 
 
-def test_inconsistent_sample_means_rule_a_setting_out(tmp_path):
+def test_a_noisy_calibration_admits_only_small_steps(tmp_path):
     rows = [_row(0.1, dt, 1e-6, cost) for dt, cost in ((6.4e-3, 1.0), (2.56e-2, 0.3))]
-    rows += [_row(0.1, 6.4e-3, 0.01, 1.0, temperature=0.03, se=0.01),
-             _row(0.1, 2.56e-2, 0.08, 0.3, temperature=0.03, se=0.01)]   # 8 standard errors off
+    rows += [_thermal(0.1, dt, bias=0.0, se=0.05, seconds=cost) for dt, cost in ((6.4e-3, 1.0), (2.56e-2, 0.3))]
     table = _write(tmp_path / "c.csv", rows)
-    assert tolerance.choose(scene(impact_velocity=0.1, temperature=0.03), "1e-3", table).settings == {"dt": 6.4e-3}
+    hot = scene(impact_velocity=0.1, temperature=0.03)
+    # no bias seen, but sigma_b = 76 allows a bias of 152 dt^2: 2 x 152 x 0.0064^2 = 1.25e-2
+    assert tolerance.choose(hot, "3e-2", table).settings == {"dt": 6.4e-3}
+    assert tolerance.choose(hot, "1e-2", table).settings == {"dt": 8e-4}
+    assert tolerance.choose(hot, "1e-4", table).fallback
 
 
 def test_outside_the_calibrated_range_the_paper_settings_run_and_say_so(table, capsys):
