@@ -58,7 +58,8 @@ profiles:
       models:
         - {model: B, modes: 1189}
     contact_time:
-      tolerance: {contact_time: 1.0e-3}   # figure 3: contact times to 0.1 %, well under the 5-15 % misses it shows
+      tolerance: {contact_time: 5.0e-3}   # figure 3: 0.5 %, 3x under the fit's +-1.6 % and the 5-15 % misses; at R = 40 the lattice's
+                                          # contact time itself moves by 0.05-0.15 % between dt and dt/2 (calibration A_R40)
       velocities: [0.005, 0.01, 0.03, 0.1, 0.2]
       models:
         - {model: A, radius: [40, 60, 70, 80]}
@@ -120,6 +121,14 @@ calibration:
           reference: {wall_form: lepton}
           values: [501, 2001, 8001]
           velocities: [0.01, 0.1, 0.3]
+    - name: A_R40                         # figure 3's disks: the contact time at R = 40 (R = 20's does not carry over)
+      scene: {model: A, radius: 40}
+      velocities: [0.005, 0.01, 0.03, 0.1, 0.2]
+      ladders:
+        - knob: dt
+          reference: 1.6e-3               # the paper's step: its own contact-time error is ~1e-6 at R = 20
+          values: [3.2e-3, 6.4e-3, 1.28e-2, 1.92e-2, 2.56e-2, 3.84e-2]
+          tunable: true
     - name: B_437
       scene: {model: B, modes: 437}
       velocities: [0.001, 0.002, 0.005, 0.01, 0.03, 0.1, 0.2, 0.3]

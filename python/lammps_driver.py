@@ -109,13 +109,17 @@ class LatticeModel(Model):
         return f"{self.name} R{params['radius']}" + self._non_default(params)
 
     def calibration_covers(self, name, calibrated, value):
-        """A time step calibrated at radius R holds for larger disks: its error comes from the
-        bond and wall frequencies, which do not depend on R, while a larger disk's contact lasts
-        more steps of the same size, each a smaller share of it (the verification rule checks
-        the figure 3 disks at R = 40 ... 80)."""
+        """A time step calibrated at radius R is taken to hold for larger disks (the bond and wall
+        frequencies that limit it do not depend on R); the nearest calibrated radius below is
+        used (calibration_distance). This is an assumption, and it failed once: the contact time
+        at R = 60 moved by 2e-3 with a step whose R = 20 error was 2e-4, so figure 3's disks have
+        their own calibration at R = 40, and the verification rule checks the rest."""
         if name == "radius":
             return value >= calibrated
         return super().calibration_covers(name, calibrated, value)
+
+    def calibration_distance(self, calibrated, params):
+        return params["radius"] - calibrated["radius"]
 
     def convergence_order(self, settings):
         return 2  # velocity Verlet

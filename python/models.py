@@ -141,6 +141,11 @@ class Model:
             return abs(calibrated - value) <= 1e-12 * max(abs(calibrated), abs(value), 1e-300)
         return calibrated == value
 
+    def calibration_distance(self, calibrated, params):
+        """How far a covering calibration (its base params) lies from a scene's params: of
+        several bases that cover a scene, --tolerance uses the nearest. Default: 0."""
+        return 0.0
+
     def convergence_order(self, settings):
         """The order p of the integrator `settings` (a scene's knobs and dt, or part of them)
         select: its error shrinks as dt^p. Default: None (unknown)."""

@@ -6,7 +6,8 @@ reference and the cost per impact. For a scene and a tolerance TOL on a measure:
 
 1. The bases that cover the scene: same model, and every setting that no tunable ladder
    changes equal to the base's (the model may relax this: model A's calibration at R = 20
-   covers larger disks, whose contact lasts more steps of the same size).
+   covers larger disks); of several, the nearest (model A: the largest calibrated radius
+   not above the scene's).
 2. The calibrated velocities that bracket the scene's (the one equal to it, or the nearest
    below and above); at T > 0 also the smallest calibrated temperature >= T with its own
    bracketing velocities. Outside that range: the paper's settings, said on stderr.
@@ -143,6 +144,7 @@ def choose(scene, tolerance, table=DEFAULT_TABLE, safety=DEFAULT_SAFETY):
     error_column = ERROR_COLUMNS[tolerance.measure]
     candidates = []
     reasons = []
+    nearest = None  # the distance of the nearest covering base: only its candidates count
     for base in sorted({r["base"] for r in rows if r["model"] == scene.model}):
         mine = [r for r in rows if r["base"] == base]
         tunable = [r for r in mine if r["tunable"]]
@@ -151,6 +153,11 @@ def choose(scene, tolerance, table=DEFAULT_TABLE, safety=DEFAULT_SAFETY):
         if not _covers(spec, base_scene.to_dict(), scene, tuned):
             reasons.append(f"{base} is calibrated for other settings")
             continue
+        distance = spec.calibration_distance(base_scene.to_dict(), scene.to_dict())
+        if nearest is not None and distance > nearest:
+            continue
+        if nearest is None or distance < nearest:
+            nearest, candidates = distance, []
         if scene.temperature > 0:
             temperatures = sorted({r["temperature"] for r in tunable if r["temperature"] > 0})
             above = [t for t in temperatures if t >= scene.temperature * (1 - 1e-12)]

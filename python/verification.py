@@ -8,7 +8,8 @@ at the paper's settings, and check that each study kept the tolerance it promise
 The share is of each study's records under RUNS_FOLDER (0.05: 5 %, at least one), drawn
 among its tuned ones (a record made at the paper's settings would rerun to itself). For a T = 0 record the
 difference is the record's own measure (the COR's absolute difference, or the relative one
-of the contact time or peak force) and must stay within its tolerance. A T > 0 sample is
+of the contact time or peak force) and must stay within its tolerance plus the calibrated
+error of the paper's settings there (they are not the truth either). A T > 0 sample is
 chaotic (the paper's time step gives another trajectory), so per study the paired mean
 difference of its reruns must stay within the tolerance plus three standard errors; the
 largest single difference is reported beside it.
@@ -23,13 +24,14 @@ import random
 import statistics
 import sys
 
+from . import models
 from .impact import run_impact
 from .record import load_record
 from .scene import Scene
 
 COLUMNS = ("study", "temperature", "records", "checked", "measure", "tolerance", "largest_difference",
-           "mean_difference", "standard_error", "bound", "largest_predicted", "passed", "seconds_tuned",
-           "seconds_paper")
+           "worst_record", "mean_difference", "standard_error", "largest_paper_error", "bound",
+           "largest_predicted", "passed", "seconds_tuned", "seconds_paper")
 
 
 def picks(runs, fraction, seed):
@@ -52,6 +54,29 @@ def picks(runs, fraction, seed):
 def _tuned(path):
     record = load_record(path)
     return bool(record.tolerance and record.tolerance.get("settings"))
+
+
+def paper_error(record):
+    """The calibrated error of the paper's settings where `record` was calibrated (0 if the
+    table has no row for them): the paper's settings are not the truth either (model B's
+    paper step is 3.5e-4 off its converged COR at 0.3c), so a tuned run may differ from them
+    by its tolerance plus this."""
+    from . import tolerance
+
+    choice = record.tolerance
+    if not choice.get("base"):
+        return 0.0
+    try:
+        rows, _ = tolerance._table(choice["calibration_table"])
+    except Exception:  # noqa: BLE001 - a moved table: no credit for the paper's error
+        return 0.0
+    spec = models.get(record.model)
+    column = tolerance.ERROR_COLUMNS[choice["measure"]]
+    errors = [r[column] for r in rows if r["base"] == choice["base"]
+              and r["temperature"] == (choice.get("calibrated_temperature") or 0.0)
+              and r["impact_velocity"] in choice.get("calibrated_velocities", [])
+              and r["tunable"] and r[column] is not None and tolerance._is_default(spec, r["settings"])]
+    return max(errors, default=0.0)
 
 
 def difference(record, rerun):
@@ -108,11 +133,24 @@ def summarise(parts):
             row["standard_error"] = se
             row["bound"] = tolerance + 3 * se
             row["passed"] = abs(row["mean_difference"]) <= row["bound"]
+            row["worst_record"] = max(members, key=lambda r: abs(r["difference"]))["record"]
         else:
-            row["bound"] = tolerance
-            row["passed"] = row["largest_difference"] <= tolerance
+            # each run against its tolerance plus the paper settings' own calibrated error
+            margins = [(abs(r["difference"]) - r["tolerance"] - _paper_error_of(r), r) for r in members]
+            margin, worst = max(margins, key=lambda pair: pair[0])
+            row["largest_paper_error"] = max(_paper_error_of(r) for r in members)
+            row["bound"] = worst["tolerance"] + _paper_error_of(worst)
+            row["worst_record"] = worst["record"]
+            row["passed"] = margin <= 0
         rows.append(row)
     return rows
+
+
+def _paper_error_of(result):
+    """paper_error of the record a part file's result reran (read again: the parts store paths)."""
+    if "paper_error" not in result:
+        result["paper_error"] = paper_error(load_record(result["record"]))
+    return result["paper_error"]
 
 
 def write_table(parts, out):

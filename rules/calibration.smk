@@ -35,8 +35,8 @@ rule calibration_point:
 
 
 rule calibration_table:
-    input:
-        [f"{CALIBRATION_DIR}/points/{name}.json" for name in CALIBRATION_POINTS],
+    input:  # ancient: a fresh clone's checkout order must not make the committed table look stale
+        [ancient(f"{CALIBRATION_DIR}/points/{name}.json") for name in CALIBRATION_POINTS],
     output:
         CALIBRATION_TABLE,
         str(Path(CALIBRATION_TABLE).with_suffix(".json")) if CALIBRATION else [],

@@ -16,7 +16,7 @@ from diskimpact.scene import Scene, SceneError
 def _row(v, dt, error, seconds, temperature=0.0, status="ok", excursion=1e-6, se=None, ladder="dt",
          settings=None, radius=20):
     settings = settings or {"dt": dt}
-    return {"base": "A_R20", "model": "A", "base_scene": json.dumps({"radius": radius}), "ladder": ladder,
+    return {"base": f"A_R{radius}", "model": "A", "base_scene": json.dumps({"radius": radius}), "ladder": ladder,
             "knob": "dt", "value": dt, "settings": json.dumps(settings), "tunable": True,
             "temperature": temperature, "impact_velocity": v, "samples": 1, "finished": 1, "status": status,
             "cor": None if status != "ok" else 0.9, "cor_reference": 0.9,
@@ -178,3 +178,13 @@ def test_the_plan_of_the_config_checks_every_scene():
     section["bases"][0]["ladders"][0]["values"] = [-1.0]
     with pytest.raises(SceneError, match="calibration base A4"):
         calibration.build_plan(section)
+
+
+def test_of_two_covering_calibrations_the_nearest_radius_decides(tmp_path):
+    rows = [_row(v, dt, error, cost) for v in (0.01, 0.1) for dt, error, cost in ((1.6e-3, 1e-8, 4.0), (2.56e-2, 1e-5, 0.3))]
+    rows += [_row(v, dt, error, cost, radius=40) for v in (0.01, 0.1)
+             for dt, error, cost in ((1.6e-3, 1e-8, 16.0), (2.56e-2, 1e-2, 1.2))]
+    table = _write(tmp_path / "c.csv", rows)
+    assert tolerance.choose(scene(radius=30), "1e-3", table).settings == {"dt": 2.56e-2}
+    at_60 = tolerance.choose(scene(radius=60), "1e-3", table)
+    assert at_60.settings == {"dt": 1.6e-3} and at_60.base == "A_R40"
