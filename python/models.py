@@ -24,6 +24,7 @@ class SceneError(ValueError):
 BUILTIN = {
     "A": "diskimpact.lammps_driver:MODEL",
     "B": "diskimpact.modal.model:MODEL",
+    "L": "diskimpact.linear.model:MODEL",
 }
 
 _registered = {}

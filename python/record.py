@@ -411,7 +411,7 @@ def software_versions(extra=None):
 
 # What a record's commit vouches for: the code and the inputs of a run, not the results a run
 # rewrites (a paper rerun in a checkout changes committed results, not what made them).
-SOURCE_PATHS = ("python", "modal", "analysis", "lammps_inputs", "rules", "Snakefile", "config.yaml",
+SOURCE_PATHS = ("python", "modal", "linear", "analysis", "lammps_inputs", "rules", "Snakefile", "config.yaml",
                 "schemas", "pyproject.toml")
 
 

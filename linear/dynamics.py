@@ -1,0 +1,102 @@
+"""Model L in real space: velocity Verlet on the linearised network, a sparse matrix a step.
+
+Units are model A's (m = kappa = d0 = k_B = 1, c = 1). The wall is model A's, V0 exp(-a y) on
+every site for y < 1 d0 (shifted to zero there, as fix wall/table is), the start and the end
+of contact are model A's deck's: the lowest site starts at the gap where its wall energy is
+eps m v^2 / 2 (plus 3 sqrt(T) d0 for a thermal disk), and the contact is over when the centre
+of mass moves away, the wall energy is back below eps m v^2 / 2 and, for a thermal disk, the
+centre of mass is back at its start height; all checked every sample_every steps.
+"""
+
+import math
+
+import numpy as np
+
+from ..errors import ContactNotOverError, InstabilityError
+from ..lammps_files import gap_for
+from .network import spring_energy, stiffness_matrix
+
+WALL_CUTOFF = 1.0  # d0, as model A's table
+
+
+def wall(y, decay, strength):
+    """(energy, force on each site (N,), y-component) of the exponential wall at heights y."""
+    near = y < WALL_CUTOFF
+    with np.errstate(over="ignore"):  # a blown-up run: the caller stops it as unstable
+        boltzmann = np.where(near, np.exp(-decay * np.minimum(y, WALL_CUTOFF)), 0.0)
+    energy = strength * float(np.sum(np.where(near, boltzmann - math.exp(-decay * WALL_CUTOFF), 0.0)))
+    return energy, decay * strength * boltzmann
+
+
+def thermal_velocities(positions, temperature, seed):
+    """Maxwellian velocities at the sites, zero momentum and angular momentum, kinetic
+    temperature exactly T with 2N - 2 degrees of freedom (model A's `velocity create ... mom yes
+    rot yes`; another random stream than LAMMPS', the same distribution)."""
+    generator = np.random.default_rng(seed)
+    velocities = generator.standard_normal(positions.shape)
+    velocities -= velocities.mean(axis=0)
+    arm = positions - positions.mean(axis=0)
+    inertia = float(np.sum(arm ** 2))
+    spin = float(np.sum(arm[:, 0] * velocities[:, 1] - arm[:, 1] * velocities[:, 0])) / inertia
+    velocities -= spin * np.column_stack((-arm[:, 1], arm[:, 0]))
+    dof = 2 * len(positions) - 2
+    velocities *= math.sqrt(temperature * dof / float(np.sum(velocities ** 2)))
+    return velocities
+
+
+def run(disk, scene):
+    """Integrate one impact of the linearised `disk`; return (result dict, series dict, final
+    positions). Heights are from the wall (y = 0), as in model A's deck. Raises InstabilityError or ContactNotOverError (no COR then)."""
+    v, a, v0 = scene.impact_velocity, scene.wall_decay, scene.wall_strength
+    gap = gap_for(v, a, v0, scene.gap_tolerance, scene.temperature)
+    rest = disk.positions + np.array([0.0, gap - disk.positions[:, 1].min()])
+    stiffness = stiffness_matrix(rest, disk.bonds)
+    x = rest.copy()
+    velocity = np.zeros_like(x)
+    if scene.temperature > 0:
+        velocity += thermal_velocities(rest, scene.temperature, scene.seed)
+    velocity[:, 1] -= v
+    dt, every, n = scene.dt, scene.sample_every, len(x)
+    threshold = scene.gap_tolerance * 0.5 * v * v
+    start_height = float(rest[:, 1].mean())
+
+    def forces(positions):
+        spring = -(stiffness @ (positions - rest).ravel()).reshape(n, 2)
+        energy, push = wall(positions[:, 1], a, v0)
+        spring[:, 1] += push
+        return spring, energy, float(push.sum())
+
+    def total_energy(positions, velocities, wall_energy):
+        return 0.5 * float(np.sum(velocities ** 2)) + spring_energy(stiffness, positions - rest) + wall_energy
+
+    force, wall_energy, wall_force = forces(x)
+    energy0 = total_energy(x, velocity, wall_energy)
+    rows = []
+    over = False
+    step = 0
+    while step < scene.max_steps:
+        for _ in range(every):
+            velocity += 0.5 * dt * force
+            x += dt * velocity
+            force, wall_energy, wall_force = forces(x)
+            velocity += 0.5 * dt * force
+        step += every
+        ycm, vcm, ymin = float(x[:, 1].mean()), float(velocity[:, 1].mean()), float(x[:, 1].min())
+        drift = (total_energy(x, velocity, wall_energy) - energy0) / energy0
+        rows.append((step * dt, ycm, vcm, ymin, wall_force, wall_energy, drift))
+        if not (math.isfinite(drift) and math.isfinite(ycm)):
+            raise InstabilityError(f"model L, v = {v} c: non-finite state at step {step}")
+        if abs(drift) > scene.energy_drift_bound:
+            raise InstabilityError(f"model L, v = {v} c: energy drift {drift:.3g} exceeds "
+                                   f"{scene.energy_drift_bound:g} at step {step}: the run went unstable")
+        if ymin <= 0:
+            raise InstabilityError(f"model L, v = {v} c: a site reached the wall at step {step}")
+        if vcm > 0 and wall_energy < threshold and (scene.temperature <= 0 or ycm >= start_height):
+            over = True
+            break
+    if not over:
+        raise ContactNotOverError(f"model L, v = {v} c: contact not over after {scene.max_steps} steps")
+    series = dict(zip(("time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift"), map(np.array, zip(*rows))))
+    result = {"cor": vcm / v, "steps": step, "gap": gap, "drift": drift,
+              "start_height": start_height}
+    return result, series, x
