@@ -92,3 +92,27 @@ def test_model_l_runs_through_the_command_line_and_the_record(tmp_path, capsys):
     assert json.loads(capsys.readouterr().out)["model_label"] == "model L"
     assert "L" in models.names() and models.get("L").plastic(record.details) is None
     assert main(["impact", "--model", "L", "--velocity", "0.1", "--modes", "437"]) == 2
+
+
+def test_the_two_forms_of_model_l_agree_on_the_cor():
+    """Normal modes with exact free flow and wall kicks against velocity Verlet in real space."""
+    from diskimpact.linear import dynamics, modal
+
+    disk = build_disk(10)
+    hit = scene(radius=10, impact_velocity=0.1, dt=3.2e-3)
+    modal_cor, _, _ = modal.run(disk, hit, window=3.0)
+    real, _, _ = dynamics.run(disk, hit)
+    assert abs(modal_cor - real["cor"]) < 1e-6
+
+
+def test_the_modes_integrated_are_the_hessian_eigenmodes_and_a_narrow_window_is_refused():
+    from diskimpact.linear import modal
+
+    disk = build_disk(4)
+    omega, shapes = modal.normal_modes(disk.positions, disk.bonds)
+    stiffness = stiffness_matrix(disk.positions, disk.bonds)
+    assert len(omega) == 2 * disk.n_points - 3
+    assert np.allclose(stiffness @ shapes, shapes * omega**2, atol=1e-10)
+    assert np.allclose(shapes.T @ shapes, np.eye(len(omega)), atol=1e-10)
+    with pytest.raises(InstabilityError, match="contact window"):
+        modal.run(disk, scene(radius=4, impact_velocity=0.2), window=0.0)
