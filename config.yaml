@@ -17,6 +17,7 @@ profiles:
       velocities: [0.005, 0.02, 0.1, 0.2]
       models:                      # the first minus the last is the summary's difference
         - {model: A, radius: 6}
+        - {model: L, radius: 6}    # model A's network with linearised springs
         - {model: B, modes: 437, tolerance: 1.0e-5}   # its time step from results/calibration
     force_vs_compression:          # figure 2, T = 0
       velocities: [0.01, 0.001]
@@ -51,6 +52,7 @@ profiles:
       velocities: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.25]
       models:
         - {model: A, radius: 20}
+        - {model: L, radius: 20, dt: 3.2e-3, tolerance: null}   # A's network, linearised springs (not calibrated; 2x the paper's step moves its COR by < 1e-5)
         - {model: B, modes: 437, tolerance: 1.0e-5}    # claims 1-2 quote 1e-4 differences between B's curves
         - {model: B, modes: 1189, tolerance: 1.0e-5}
     force_vs_compression:          # the paper's settings: two cheap runs whose whole series is the figure

@@ -85,8 +85,13 @@ def test_quick_profile_builds_every_figure(quick_results):
 
 def test_quick_cor_table_is_physical(quick_results):
     rows = read_rows(quick_results / "tables" / "cor_T0.csv")
-    assert {row["model"] for row in rows} == {"A", "B"}
+    assert {row["model"] for row in rows} == {"A", "B", "L"}
     assert all(0 < float(row["cor"]) <= 1 for row in rows)
+    # model L (A's network, linearised) lies with A at the lowest velocity
+    low = min(float(row["impact_velocity"]) for row in rows)
+    cor = {row["model"]: float(row["cor"]) for row in rows if float(row["impact_velocity"]) == low
+           and row["model"] in ("A", "L")}
+    assert abs(cor["A"] - cor["L"]) < 2e-3
     assert all(abs(float(row["energy_drift"])) < 1e-5 for row in rows)
 
 
