@@ -99,10 +99,9 @@ verification: {fraction: 0.05, seed: 1, parts: 2}
 # value, or settings). `tunable`: --tolerance may pick from it (a knob that names a curve, such
 # as model B's mode count, is measured, never chosen). At T > 0 only tunable ladders run, as
 # `samples` seeds against the thermal reference (the hot disk is chaotic: sample means compare).
-# `safety`: the factor between the calibrated error and the error --tolerance promises.
+# --tolerance promises twice the calibrated error (diskimpact.tolerance.DEFAULT_SAFETY).
 calibration:
   table: results/calibration/calibration.csv
-  safety: 2
   bases:
     - name: A_R20
       scene: {model: A, radius: 20}

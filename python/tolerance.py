@@ -26,7 +26,7 @@ reference and the cost per impact. For a scene and a tolerance TOL on a measure:
    None (an ill-conditioned scene, e.g. a plastic impact whose COR moves by 1e-2 between the
    paper's step and half of it): the paper's settings, said on stderr.
 
-The safety factor (config.yaml calibration.safety, 2) covers the interpolation between
+The safety factor (DEFAULT_SAFETY, 2) covers the interpolation between
 calibrated velocities (the error is not monotonic in v: the max of both neighbours is taken,
 and the factor covers what lies between them) and temperatures; the verification rule reruns
 a random 5 % of the paper profile at the paper's settings and checks the promise.

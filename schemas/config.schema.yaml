@@ -84,11 +84,10 @@ $defs:
       velocities: {$ref: "#/$defs/velocities"}
   calibration:
     type: object
-    required: [table, safety, bases]
+    required: [table, bases]
     additionalProperties: false
     properties:
       table: {type: string, minLength: 1}
-      safety: {type: number, minimum: 1}
       bases:
         type: array
         minItems: 1
