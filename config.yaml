@@ -44,6 +44,7 @@ profiles:
         - {model: A, radius: 6, vary: {lattice_angle: [0, 30]}}      # degrees; 0: a bond along the wall
         - {model: B, modes: 437, dt: 1.25e-3, vary: {wall_decay: [500]}}   # a R; a stiffer wall needs a shorter step
         - {model: B, modes: 437}   # model B at its paper settings
+        - {model: L, vary: {radius: [5, 6, 8]}}   # model A's network, linearised springs
 
   paper:               # the seed's settings; time steps chosen by --tolerance from results/calibration
     results: results
@@ -88,6 +89,7 @@ profiles:
         - {model: A, radius: 20, vary: {lattice_angle: [0, 15, 30]}}   # 30: a single site at the bottom
         - {model: B, modes: 1189, dt: 1.25e-3, tolerance: null, vary: {wall_decay: [500, 2000]}}   # 2000: model A's a R at R = 20; a stiffer wall needs a shorter step
         - {model: B, modes: 1189}
+        - {model: L, dt: 3.2e-3, tolerance: null, vary: {radius: [10, 20, 30, 40]}}   # A - B = (A - L) + (L - B) against 1/R
 
 # `snakemake -j2 verify`: rerun this share of a profile's records (drawn with this seed among
 # those whose settings --tolerance chose) at the paper's settings, in `parts` parallel jobs.

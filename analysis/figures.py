@@ -242,14 +242,15 @@ def figure_a_vs_b(rows, png_path):
             colour = colours[v]
             at_v = [r for r in rows if r["impact_velocity"] == v]
             by_radius = sorted((r for r in at_v if r["tag_knob"] == "radius"), key=lambda r: r["disk_radius"])
-            inverse = np.array([1 / r["disk_radius"] for r in by_radius])
-            cors = np.array([r["cor"] for r in by_radius])
-            if len(by_radius):
-                ax_r.plot(inverse, cors, "o", color=colour, label=f"{labels[by_radius[0]['model']]}, v = {v:g} c")
-            if len(by_radius) >= 2:
-                slope, limit = np.polyfit(inverse, cors, 1)
-                grid = np.linspace(0, inverse.max(), 20)
-                ax_r.plot(grid, slope * grid + limit, "--", color=colour, lw=0.8)
+            for model, marker, line in zip(sorted({r["model"] for r in by_radius}), "o^sD", ("--", ":", "-.", "-")):
+                series = [r for r in by_radius if r["model"] == model]
+                inverse = np.array([1 / r["disk_radius"] for r in series])
+                cors = np.array([r["cor"] for r in series])
+                ax_r.plot(inverse, cors, marker, color=colour, label=f"{labels[model]}, v = {v:g} c")
+                if len(series) >= 2:
+                    slope, limit = np.polyfit(inverse, cors, 1)
+                    grid = np.linspace(0, inverse.max(), 20)
+                    ax_r.plot(grid, slope * grid + limit, line, color=colour, lw=0.8)
             for r in (r for r in at_v if r["tag_knob"] == "none"):
                 ax_r.plot(0, r["cor"], "*", ms=11, color=colour, label=r["label"] if v == velocities[0] else None)
             for model in sorted({r["model"] for r in at_v if r["tag_knob"] == "wall_decay"}):
@@ -263,7 +264,7 @@ def figure_a_vs_b(rows, png_path):
             if angles:
                 ax_t.plot(*zip(*angles), "o-", color=colour, label=f"v = {v:g} c")
         ax_r.set_xlabel("1 / R (lattice size; the continuum model at 0)")
-        ax_r.set_title("lattice size (dashed: linear in 1/R)")
+        ax_r.set_title("lattice size (lines: linear in 1/R)")
         ax_w.set_xscale("log")
         ax_w.set_xlabel("wall stiffness $a R$")
         ax_w.set_title("wall stiffness")

@@ -131,19 +131,22 @@ def force_summary(rows):
 
 
 def a_vs_b_summary(rows):
-    """Per velocity: the lattice model at each radius, its linear extrapolation in 1/R to
+    """Per velocity: each lattice model at each radius, its linear extrapolation in 1/R to
     R -> infinity, the continuum model at its paper settings, and the effect of each other
-    knob; wall stiffness as a R (a times R in the model's length unit). Runs are picked by
-    their tags (series, knob, value), never by their settings."""
+    knob; wall stiffness as a R (a times R in the model's length unit). The gaps to the
+    continuum are the first radius series' (the config's first); every other lattice model's
+    (model L: A's network with linearised springs) has its own model_<m>_gap_* keys. Runs
+    are picked by their tags (series, knob, value), never by their settings."""
     by_v = defaultdict(lambda: defaultdict(dict))
     reference = variant_radius(rows)
-    lattice_model = None
+    lattice_models = []
     continuum = None
-    for row in rows:
+    for row in sorted(rows, key=lambda r: r.get("tag_series") or 0):
         v, knob, m = row["impact_velocity"], row["tag_knob"], row["model"].lower()
         if knob == "radius":
-            lattice_model = m
-            by_v[v]["radius"][_radius_key(row)] = row["cor"]
+            if m not in lattice_models:
+                lattice_models.append(m)
+            by_v[v][f"radius_{m}"][_radius_key(row)] = row["cor"]
         elif knob == "wall_decay":
             by_v[v][f"model_{m}_by_wall_aR"][row["wall_decay"] * row["disk_radius"]] = row["cor"]
         elif knob == "none":
@@ -153,19 +156,19 @@ def a_vs_b_summary(rows):
             by_v[v][f"model_{m}_by_{knob}"][row[knob]] = row["cor"]
     summary = {}
     for v, knobs in sorted(by_v.items()):
-        radii = sorted(knobs["radius"])
-        inverse = 1 / np.array(radii, dtype=float)
-        cors = np.array([knobs["radius"][r] for r in radii])
-        slope, limit = np.polyfit(inverse, cors, 1) if len(radii) >= 2 else (math.nan, math.nan)
         b_value = knobs.get("reference", math.nan)
-        entry = {
-            f"model_{lattice_model}_by_radius": dict(sorted(knobs["radius"].items())),
-            f"model_{lattice_model}_extrapolated_R_to_infinity": float(limit),
-            f"model_{continuum}": b_value,
-            "gap_at_largest_radius": knobs["radius"][radii[-1]] - b_value if radii else None,
-            "gap_extrapolated": float(limit - b_value),
-            "variant_radius": reference,
-        }
+        entry = {f"model_{continuum}": b_value, "variant_radius": reference}
+        for number, m in enumerate(lattice_models):
+            series = knobs.get(f"radius_{m}", {})
+            radii = sorted(series)
+            inverse = 1 / np.array(radii, dtype=float)
+            cors = np.array([series[r] for r in radii])
+            slope, limit = np.polyfit(inverse, cors, 1) if len(radii) >= 2 else (math.nan, math.nan)
+            prefix = "" if number == 0 else f"model_{m}_"
+            entry |= {f"model_{m}_by_radius": dict(sorted(series.items())),
+                      f"model_{m}_extrapolated_R_to_infinity": float(limit),
+                      f"{prefix}gap_at_largest_radius": series[radii[-1]] - b_value if radii else None,
+                      f"{prefix}gap_extrapolated": float(limit - b_value)}
         for name, values in sorted(knobs.items()):
             if name.startswith("model_"):
                 entry[name] = dict(sorted(values.items()))

@@ -43,6 +43,20 @@ def test_a_vs_b_extrapolates_model_a_linearly_in_inverse_radius():
     assert result["model_a_by_lattice_angle"] == {0.0: 0.95 + 0.4 / 20, 30.0: 0.975}
 
 
+def test_a_vs_b_keeps_each_lattice_model_radius_series_apart():
+    rows = [row("A", 0.1, 0.95 + 0.4 / r, "radius", radius=r) for r in (10, 20, 40)]
+    rows += [row("L", 0.1, 0.94 + 0.2 / r, "radius", radius=r) for r in (10, 20, 40)]
+    rows += [row("B", 0.1, 0.949, "none", modes=1189)]
+    for r in rows:
+        r["tag_series"] = {"A": 1, "B": 2, "L": 3}[r["model"]]
+    result = summary.a_vs_b_summary(rows)[0.1]
+    assert result["model_a_extrapolated_R_to_infinity"] == pytest.approx(0.95)
+    assert result["model_l_extrapolated_R_to_infinity"] == pytest.approx(0.94)
+    assert result["gap_extrapolated"] == pytest.approx(0.001)            # the first series', A's
+    assert result["model_l_gap_extrapolated"] == pytest.approx(-0.009)
+    assert result["model_l_by_radius"][40] == pytest.approx(0.945)
+
+
 def test_contact_time_summary_fits_every_radius():
     import math
 
