@@ -51,6 +51,8 @@ def run(disk, scene):
     gap = gap_for(v, a, v0, scene.gap_tolerance, scene.temperature)
     rest = disk.positions + np.array([0.0, gap - disk.positions[:, 1].min()])
     stiffness = stiffness_matrix(rest, disk.bonds)
+    # the sites the wall acts on: all (model A's wall) or the rim, those with fewer than 6 bonds
+    walled = np.ones(len(rest), dtype=bool) if scene.wall_sites == "all" else disk.coordination() < 6
     x = rest.copy()
     velocity = np.zeros_like(x)
     if scene.temperature > 0:
@@ -62,8 +64,8 @@ def run(disk, scene):
 
     def forces(positions):
         spring = -(stiffness @ (positions - rest).ravel()).reshape(n, 2)
-        energy, push = wall(positions[:, 1], a, v0)
-        spring[:, 1] += push
+        energy, push = wall(positions[walled, 1], a, v0)
+        spring[walled, 1] += push
         return spring, energy, float(push.sum())
 
     def total_energy(positions, velocities, wall_energy):
@@ -98,5 +100,5 @@ def run(disk, scene):
         raise ContactNotOverError(f"model L, v = {v} c: contact not over after {scene.max_steps} steps")
     series = dict(zip(("time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift"), map(np.array, zip(*rows))))
     result = {"cor": vcm / v, "steps": step, "gap": gap, "drift": drift,
-              "start_height": start_height}
+              "start_height": start_height, "wall_sites": int(walled.sum())}
     return result, series, x

@@ -22,6 +22,8 @@ class LinearLatticeModel(Model):
              maximum=400),
         Knob("lattice_angle", 0.0, "degrees", "lattice turned by this angle (0: a bond along the wall)",
              minimum=-180, maximum=180),
+        Knob("wall_sites", "all", "", "all: the wall acts on every site (model A's); rim: on the sites "
+             "with fewer than 6 bonds only (model B's wall acts on its rim)", str, choices=("all", "rim")),
     )
     size_knob = "radius"
     size_quantity = "radius"
@@ -74,11 +76,12 @@ class LinearLatticeModel(Model):
             settings={"n_points": disk.n_points, "temperature_points": disk.n_points,
                       "n_bonds": int(len(disk.bonds)), "rim_depth": disk.rim_depth, "gap": result["gap"],
                       "integrator": "velocity Verlet on the linearised network (sparse stiffness matrix)",
+                      "wall_sites": int(result["wall_sites"]),
                       "wall": "V0 exp(-a y) on every site, shifted to zero at y = 1 d0",
                       "contact_force_fraction": contact.CONTACT_FORCE_FRACTION,
                       "start_height_of_centre": result["start_height"]},
             results={"contact_time_lattice": lattice_contact} | plastic_measures(disk, final, tris),
-            units={"rim_depth": "d0", "gap": "d0", "contact_time_lattice": "sqrt(m / kappa)",
+            units={"wall_sites": "sites", "rim_depth": "d0", "gap": "d0", "contact_time_lattice": "sqrt(m / kappa)",
                    "max_bond_strain": "1", "shape_residual": "d0", "inverted_triangles": "triangles",
                    "start_height_of_centre": "d0", "contact_force_fraction": "of the peak force"},
         )

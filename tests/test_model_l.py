@@ -116,3 +116,15 @@ def test_the_modes_integrated_are_the_hessian_eigenmodes_and_a_narrow_window_is_
     assert np.allclose(shapes.T @ shapes, np.eye(len(omega)), atol=1e-10)
     with pytest.raises(InstabilityError, match="contact window"):
         modal.run(disk, scene(radius=4, impact_velocity=0.2), window=0.0)
+
+
+def test_the_wall_on_the_rim_only_gives_the_same_impact_as_on_every_site():
+    """The paper's difference (i) between its models: with model A's wall (cut off 1 d0 above
+    the wall, a >= 25/d0) no interior site comes within its reach, so the two are one impact."""
+    disk = build_disk(5)
+    for decay in (100.0, 25.0):
+        every = run_impact(scene(impact_velocity=0.1, wall_decay=decay))
+        rim = run_impact(scene(impact_velocity=0.1, wall_decay=decay, wall_sites="rim"))
+        assert every.settings["wall_sites"] == disk.n_points
+        assert rim.settings["wall_sites"] == int(np.sum(disk.coordination() < 6)) < disk.n_points
+        assert rim.cor == every.cor
