@@ -56,7 +56,7 @@ def figure_cor_vs_velocity(rows, png_path):
             v, e = zip(*sorted(points))
             ax.plot(v, e, marker=next(markers), ms=4, label=label)
         if plastic:
-            ax.plot(*zip(*plastic), "o", ms=10, mfc="none", color="tab:red",
+            ax.plot(*zip(*plastic), "o", ms=10, mfc="none", color="k",
                     label="deformed plastically")
         ax.set_xscale("log")
         ax.set_xlabel("impact velocity $v/c$")
