@@ -81,10 +81,7 @@ def within(row, level):
 
 def paper_settings(row):
     """The model's defaults (dt, wall decay, every knob), the base scene's own knobs over them."""
-    spec = models.get(row["model"])
-    defaults = {"dt": spec.default_dt, "wall_decay": spec.default_wall_decay,
-                **{knob.name: knob.default for knob in spec.knobs}}
-    return defaults | row["base_scene"]
+    return models.get(row["model"]).paper_settings() | row["base_scene"]
 
 
 def is_paper_row(row):

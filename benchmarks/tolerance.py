@@ -64,9 +64,7 @@ def main():
     report = {"cases": rows, "reference_impact_seconds": reference,
               "reference_impact": "model A, R = 20, 0.1c, paper dt (in-process, best of repeats)",
               "repeats": args.repeats, "machine": platform.node(), "cpu_count": os.cpu_count(),
-              "versions": software_versions(), "commit": git_commit(),
-              "calibration_sha256": rows[0] and tolerance.choose(Scene(**CASES[0][0], impact_velocity=0.1),
-                                                                 args.tolerance).table_sha256}
+              "versions": software_versions(), "commit": git_commit(), "calibration_sha256": choice.table_sha256}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(report, indent=2) + "\n")
     print(f"wrote {args.out}")

@@ -52,7 +52,7 @@ def run(disk, scene):
     rest = disk.positions + np.array([0.0, gap - disk.positions[:, 1].min()])
     stiffness = stiffness_matrix(rest, disk.bonds)
     # the sites the wall acts on: all (model A's wall) or the rim, those with fewer than 6 bonds
-    walled = np.ones(len(rest), dtype=bool) if scene.wall_sites == "all" else disk.coordination() < 6
+    walled = slice(None) if scene.wall_sites == "all" else np.flatnonzero(disk.coordination() < 6)
     x = rest.copy()
     velocity = np.zeros_like(x)
     if scene.temperature > 0:
@@ -100,5 +100,5 @@ def run(disk, scene):
         raise ContactNotOverError(f"model L, v = {v} c: contact not over after {scene.max_steps} steps")
     series = dict(zip(("time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift"), map(np.array, zip(*rows))))
     result = {"cor": vcm / v, "steps": step, "gap": gap, "drift": drift,
-              "start_height": start_height, "wall_sites": int(walled.sum())}
+              "start_height": start_height, "wall_sites": len(rest[walled])}
     return result, series, x

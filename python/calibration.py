@@ -39,6 +39,7 @@ from .impact import run_impact
 from .models import get
 from .record import git_commit, software_versions
 from .scene import Scene, SceneError
+from .sheet import fmt
 
 COLUMNS = ("base", "model", "base_scene", "ladder", "knob", "value", "settings", "tunable", "temperature",
            "impact_velocity", "samples", "finished", "status", "cor", "cor_reference", "cor_error",
@@ -46,10 +47,6 @@ COLUMNS = ("base", "model", "base_scene", "ladder", "knob", "value", "settings",
            "wall_seconds", "work", "work_unit", "steps", "reference")
 MEASURES = ("cor", "contact_time", "max_force")
 ERROR_COLUMNS = {"cor": "cor_error", "contact_time": "contact_time_error", "max_force": "max_force_error"}
-
-
-def fmt(number):
-    return f"{number:.15g}"
 
 
 @dataclass(frozen=True)

@@ -17,13 +17,12 @@ import tempfile
 
 import numpy as np
 
-from . import contact, defaults
-from . import units as units_
+from . import defaults
 from .errors import ContactNotOverError, InstabilityError
 from .lammps_files import THERMAL_MARGIN, gap_for, write_disk_data, write_wall_table
-from .lattice import build_disk, plastic_measures, triangles
-from .models import Knob, Model
-from .record import Configuration, ImpactResult
+from .lattice import build_disk
+from .models import Knob
+from .spring_network import LATTICE_ANGLE, RADIUS, SpringNetworkModel, network_result
 
 DECK = Path(__file__).resolve().parents[1] / "lammps_inputs" / "impact_A.lmp"
 WALL_FORMS = ("table", "lepton")
@@ -75,38 +74,21 @@ def deck_variables(scene, datafile, tablefile, out_prefix):
     }
 
 
-class LatticeModel(Model):
+class LatticeModel(SpringNetworkModel):
     """Model A: the triangular spring-network disk, integrated by LAMMPS (velocity Verlet)."""
 
     name = "A"
     label = "model A"
     description = "triangular spring-network disk in LAMMPS (lammps_inputs/impact_A.lmp)"
-    length_unit = "d0"
-    time_unit = "sqrt(m / kappa)"
-    default_dt = defaults.LATTICE_DT
-    default_wall_decay = defaults.LATTICE_WALL_DECAY
     knobs = (
-        Knob("radius", defaults.LATTICE_RADIUS, "d0", "disk radius (20: 1459 points)", int, minimum=3,
-             maximum=400),
+        RADIUS,
         Knob("wall_form", "table", "", "fix wall/table or the exact exponential (lepton)", str,
              choices=WALL_FORMS),
         Knob("table_points", defaults.WALL_TABLE_POINTS, "points", "linear wall table on [0, 1] d0", int,
              minimum=10, maximum=10**7),
-        Knob("lattice_angle", 0.0, "degrees", "lattice turned by this angle (0: a bond along the wall)",
-             minimum=-180, maximum=180),
+        LATTICE_ANGLE,
     )
-    size_knob = "radius"
-    size_quantity = "radius"
     inputs = (str(DECK.relative_to(DECK.parents[1])),)
-
-    def wall_strength_unit(self):
-        return "kappa d0^2 per mass point"
-
-    def disk_radius(self, params):
-        return float(params["radius"])
-
-    def curve_label(self, params):
-        return f"{self.name} R{params['radius']}" + self._non_default(params)
 
     def calibration_covers(self, name, calibrated, value):
         """A time step calibrated at radius R is taken to hold for larger disks (the bond and wall
@@ -121,18 +103,9 @@ class LatticeModel(Model):
     def calibration_distance(self, calibrated, params):
         return params["radius"] - calibrated["radius"]
 
-    def convergence_order(self, settings):
-        return 2  # velocity Verlet
-
-    def work(self, record):
-        return record.settings["n_points"], "point-steps"
-
     def plastic(self, results):
         """Inverted lattice triangles: a point went through the opposite bond."""
         return results["inverted_triangles"] > 0
-
-    def legend_label(self, params):
-        return f"{self.label}, R = {params['radius']} d0"
 
     def run(self, scene, verbose=False):
         """Run one impact; raises InstabilityError or ContactNotOverError (no COR then)."""
@@ -211,50 +184,16 @@ def _read_series(path):
 
 
 def _impact_result(scene, disk, result, series, positions, lammps_version):
-    radius = disk.radius
-    drift_max = float(np.max(np.abs(series["drift"])))
-    lattice_contact = contact.contact_time(series["time"], series["force"])
-    height_of_centre = series["ycm"] - series["ymin"]
     settings = {
-        "n_points": disk.n_points,
-        "temperature_points": disk.n_points,
-        "n_bonds": int(len(disk.bonds)),
-        "rim_depth": disk.rim_depth,
         "gap": result["gap"],
         "gap_formula": gap_for(scene.impact_velocity, scene.wall_decay, scene.wall_strength,
                                scene.gap_tolerance, scene.temperature),
         "contact_over": "v_cm > 0, wall energy below its start level"
                         + (", centre of mass back at its start height" if scene.temperature > 0 else ""),
         "integrator": "velocity Verlet (LAMMPS fix nve)",
-        "contact_force_fraction": contact.CONTACT_FORCE_FRACTION,
         "deck": DECK.name,
         "deck_sha256": hashlib.sha256(DECK.read_bytes()).hexdigest(),
     }
-    tris = triangles(disk)
-    results = {"contact_time_lattice": lattice_contact} | plastic_measures(disk, positions, tris)
-    units = {"rim_depth": "d0", "gap": "d0", "gap_formula": "d0", "contact_time_lattice": "sqrt(m / kappa)",
-             "max_bond_strain": "1", "shape_residual": "d0", "inverted_triangles": "triangles",
-             "contact_force_fraction": "of the peak force"}
-    return ImpactResult(
-        cor=result["cor"],
-        contact_time=units_.lattice_time_to_reduced(lattice_contact, radius),
-        max_compression=float((disk.rim_depth - series["ycm"]).max()) / radius,
-        max_force=units_.lattice_force_to_reduced(float(series["force"].max()), radius),
-        energy_drift=result["drift"],
-        energy_drift_max=drift_max,
-        steps=result["steps"],
-        series={
-            "time": units_.lattice_time_to_reduced(series["time"], radius),
-            "compression": (disk.rim_depth - series["ycm"]) / radius,
-            "indentation": (disk.rim_depth - height_of_centre) / radius,
-            "rim_gap": series["ymin"] / radius,
-            "force": units_.lattice_force_to_reduced(series["force"], radius),
-            "velocity": series["vcm"] / scene.impact_velocity,
-            "energy": series["drift"],
-        },
-        configuration=Configuration(disk.positions, positions, disk.bonds, tris, float(radius)),
-        settings=settings,
-        results=results,
-        units=units,
-        versions={"lammps": str(lammps_version), "lammps_wheel": importlib.metadata.version("lammps")},
-    )
+    return network_result(scene, disk, result, series, positions, settings,
+                          {"gap": "d0", "gap_formula": "d0"},
+                          {"lammps": str(lammps_version), "lammps_wheel": importlib.metadata.version("lammps")})

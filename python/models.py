@@ -128,10 +128,15 @@ class Model:
         size = "" if self.size_knob is None else f" {params[self.size_knob]}"
         return self.name + size + self._non_default(params)
 
+    def paper_settings(self):
+        """The model's own settings when a scene sets none: its time step, wall decay and
+        every knob's default."""
+        return {"dt": self.default_dt, "wall_decay": self.default_wall_decay,
+                **{k.name: k.default for k in self.knobs}}
+
     def _non_default(self, params):
         """' name=value' for each setting of `params` away from the model's default."""
-        defaults_ = {"dt": self.default_dt, "wall_decay": self.default_wall_decay,
-                     **{k.name: k.default for k in self.knobs if k.name != self.size_knob}}
+        defaults_ = {name: value for name, value in self.paper_settings().items() if name != self.size_knob}
         return "".join(f" {name}={params[name]:g}" if isinstance(params[name], float) else f" {name}={params[name]}"
                        for name, default in defaults_.items() if name in params and params[name] != default)
 

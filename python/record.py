@@ -140,8 +140,7 @@ class ImpactRecord(Measures):
         time step was."""
         if not self.tolerance or not self.tolerance.get("settings"):
             return self.params
-        spec = models.get(self.model)
-        defaults = {"dt": spec.default_dt, **{k.name: k.default for k in spec.knobs}}
+        defaults = models.get(self.model).paper_settings()
         return self.params | {name: defaults[name] for name in self.tolerance["settings"] if name in defaults}
 
     @property

@@ -266,7 +266,7 @@ def _thermal_candidates(spec, base, rows, velocities, temperature, safety):
 
 def _is_default(spec, settings):
     """Whether `settings` are the model's paper settings (its default time step and knobs)."""
-    defaults = {"dt": spec.default_dt, **{k.name: k.default for k in spec.knobs}}
+    defaults = spec.paper_settings()
     return all(name in defaults and defaults[name] == value for name, value in settings.items())
 
 

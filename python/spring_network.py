@@ -1,0 +1,86 @@
+"""What model A and model L share: the triangular spring-network disk as a registered model
+(its size and orientation knobs, units, labels, cost) and the ImpactResult of one run built
+from the time series it sampled, in lattice units (m = kappa = d0 = 1)."""
+
+import numpy as np
+
+from . import contact, defaults
+from . import units as units_
+from .lattice import plastic_measures, triangles
+from .models import Knob, Model
+from .record import Configuration, ImpactResult
+
+RADIUS = Knob("radius", defaults.LATTICE_RADIUS, "d0", "disk radius (20: 1459 points)", int, minimum=3,
+              maximum=400)
+LATTICE_ANGLE = Knob("lattice_angle", 0.0, "degrees", "lattice turned by this angle (0: a bond along the wall)",
+                     minimum=-180, maximum=180)
+
+
+class SpringNetworkModel(Model):
+    """A model of the lattice disk: lengths in d0, time in sqrt(m/kappa), the paper's step and
+    wall, its radius as the size knob, velocity Verlet (second order), cost in point-steps."""
+
+    length_unit = "d0"
+    time_unit = "sqrt(m / kappa)"
+    default_dt = defaults.LATTICE_DT
+    default_wall_decay = defaults.LATTICE_WALL_DECAY
+    size_knob = "radius"
+    size_quantity = "radius"
+
+    def wall_strength_unit(self):
+        return "kappa d0^2 per mass point"
+
+    def disk_radius(self, params):
+        return float(params["radius"])
+
+    def curve_label(self, params):
+        return f"{self.name} R{params['radius']}" + self._non_default(params)
+
+    def legend_label(self, params):
+        return f"{self.label}, R = {params['radius']} d0"
+
+    def convergence_order(self, settings):
+        return 2  # velocity Verlet
+
+    def work(self, record):
+        return record.settings["n_points"], "point-steps"
+
+
+def network_result(scene, disk, run, series, final_positions, settings, units, versions=None):
+    """The ImpactResult of one run of `disk`.
+
+    run: {cor, steps, drift (final, relative)}; series: arrays time, ycm, vcm, ymin (heights
+    above the wall), force (on the disk from the wall), drift, in lattice units; settings and
+    units: the model's own, added to those every network run has.
+    """
+    radius = disk.radius
+    lattice_contact = contact.contact_time(series["time"], series["force"])
+    tris = triangles(disk)
+    height_of_centre = series["ycm"] - series["ymin"]
+    return ImpactResult(
+        cor=run["cor"],
+        contact_time=units_.lattice_time_to_reduced(lattice_contact, radius),
+        max_compression=float((disk.rim_depth - series["ycm"]).max()) / radius,
+        max_force=units_.lattice_force_to_reduced(float(series["force"].max()), radius),
+        energy_drift=run["drift"],
+        energy_drift_max=float(np.max(np.abs(series["drift"]))),
+        steps=run["steps"],
+        series={
+            "time": units_.lattice_time_to_reduced(series["time"], radius),
+            "compression": (disk.rim_depth - series["ycm"]) / radius,
+            "indentation": (disk.rim_depth - height_of_centre) / radius,
+            "rim_gap": series["ymin"] / radius,
+            "force": units_.lattice_force_to_reduced(series["force"], radius),
+            "velocity": series["vcm"] / scene.impact_velocity,
+            "energy": series["drift"],
+        },
+        configuration=Configuration(disk.positions, final_positions, disk.bonds, tris, float(radius)),
+        settings={"n_points": disk.n_points, "temperature_points": disk.n_points, "n_bonds": int(len(disk.bonds)),
+                  "rim_depth": disk.rim_depth, "contact_force_fraction": contact.CONTACT_FORCE_FRACTION}
+        | settings,
+        results={"contact_time_lattice": lattice_contact} | plastic_measures(disk, final_positions, tris),
+        units={"rim_depth": "d0", "contact_time_lattice": "sqrt(m / kappa)", "max_bond_strain": "1",
+               "shape_residual": "d0", "inverted_triangles": "triangles",
+               "contact_force_fraction": "of the peak force"} | units,
+        versions=versions or {},
+    )
