@@ -132,6 +132,20 @@ calibration:
           reference: 1.6e-3               # the paper's step: its own contact-time error is ~1e-6 at R = 20
           values: [3.2e-3, 6.4e-3, 1.28e-2, 1.92e-2, 2.56e-2, 3.84e-2]
           tunable: true
+    - name: L_R20                         # model L (A's network, linearised springs): its T > 0 sweep
+      scene: {model: L, radius: 20}
+      velocities: [0.002, 0.005, 0.01, 0.03, 0.1, 0.2, 0.3]
+      thermal:
+        temperatures: [0.03, 0.05]
+        velocities: [0.002, 0.03, 0.1, 0.3]
+        samples: 3
+        reference: {dt: 3.2e-3}
+        values: {dt: [6.4e-3, 1.28e-2, 1.92e-2, 2.56e-2, 3.2e-2, 3.84e-2, 5.12e-2]}
+      ladders:
+        - knob: dt                        # sqrt(m/kappa), as model A's
+          reference: 8.0e-4
+          values: [1.6e-3, 3.2e-3, 6.4e-3, 1.28e-2, 1.92e-2, 2.56e-2, 3.2e-2, 3.84e-2, 4.48e-2, 5.12e-2, 6.4e-2, 8.0e-2]
+          tunable: true
     - name: B_437
       scene: {model: B, modes: 437}
       velocities: [0.001, 0.002, 0.005, 0.01, 0.03, 0.1, 0.2, 0.3]

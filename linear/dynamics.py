@@ -20,12 +20,13 @@ WALL_CUTOFF = 1.0  # d0, as model A's table
 
 
 def wall(y, decay, strength):
-    """(energy, force on each site (N,), y-component) of the exponential wall at heights y."""
-    near = y < WALL_CUTOFF
+    """(energy, indices of the sites within reach, their pushes: the y-component of the force)
+    of the exponential wall at heights y."""
+    near = np.flatnonzero(y < WALL_CUTOFF)
     with np.errstate(over="ignore"):  # a blown-up run: the caller stops it as unstable
-        boltzmann = np.where(near, np.exp(-decay * np.minimum(y, WALL_CUTOFF)), 0.0)
-    energy = strength * float(np.sum(np.where(near, boltzmann - math.exp(-decay * WALL_CUTOFF), 0.0)))
-    return energy, decay * strength * boltzmann
+        boltzmann = np.exp(-decay * y[near])
+    energy = strength * (float(np.sum(boltzmann)) - near.size * math.exp(-decay * WALL_CUTOFF))
+    return energy, near, decay * strength * boltzmann
 
 
 def thermal_velocities(positions, temperature, seed):
@@ -52,7 +53,7 @@ def run(disk, scene):
     rest = disk.positions + np.array([0.0, gap - disk.positions[:, 1].min()])
     stiffness = stiffness_matrix(rest, disk.bonds)
     # the sites the wall acts on: all (model A's wall) or the rim, those with fewer than 6 bonds
-    walled = slice(None) if scene.wall_sites == "all" else np.flatnonzero(disk.coordination() < 6)
+    walled = None if scene.wall_sites == "all" else np.flatnonzero(disk.coordination() < 6)
     x = rest.copy()
     velocity = np.zeros_like(x)
     if scene.temperature > 0:
@@ -64,8 +65,9 @@ def run(disk, scene):
 
     def forces(positions):
         spring = -(stiffness @ (positions - rest).ravel()).reshape(n, 2)
-        energy, push = wall(positions[walled, 1], a, v0)
-        spring[walled, 1] += push
+        heights = positions[:, 1] if walled is None else positions[walled, 1]
+        energy, near, push = wall(heights, a, v0)
+        spring[near if walled is None else walled[near], 1] += push
         return spring, energy, float(push.sum())
 
     def total_energy(positions, velocities, wall_energy):
@@ -100,5 +102,5 @@ def run(disk, scene):
         raise ContactNotOverError(f"model L, v = {v} c: contact not over after {scene.max_steps} steps")
     series = dict(zip(("time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift"), map(np.array, zip(*rows))))
     result = {"cor": vcm / v, "steps": step, "gap": gap, "drift": drift,
-              "start_height": start_height, "wall_sites": len(rest[walled])}
+              "start_height": start_height, "wall_sites": n if walled is None else len(walled)}
     return result, series, x
