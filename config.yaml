@@ -34,6 +34,7 @@ profiles:
       samples: 3
       models:                      # `thermal`: settings of the T > 0 samples only (the T = 0 reference keeps the entry's)
         - {model: A, radius: 8, thermal: {dt: 3.2e-3}}
+        - {model: L, radius: 8, dt: 3.2e-3}     # linear springs: no plastic drop expected
         - {model: B, modes: 437}
       deformed_example: {model: A, radius: 8, temperature: 0.05, velocity: 0.2, seed: 1}
     a_vs_b:                        # why figure 1's models differ: one knob at a time, T = 0
@@ -74,6 +75,7 @@ profiles:
       samples: 10
       models:
         - {model: A, radius: 20, thermal: {dt: 3.2e-3, tolerance: null}}   # see below
+        - {model: L, radius: 20, temperatures: [0.03, 0.05]}   # A's network, linear springs: can it lose the COR without plasticity?
         - {model: B, modes: 437, tolerance: 1.0e-4}    # claim 11 quotes B's changes of 4e-4 to 9e-4
       # Model A's T > 0 samples keep twice the paper's step: the hot disk is chaotic, so the
       # calibration bounds the step's bias of a sample mean statistically (3 samples a point),

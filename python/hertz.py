@@ -96,3 +96,11 @@ def quasistatic_compression(impact_velocity, mass, sigma=POISSON_RATIO, young=1.
         raise ValueError(f"impact_velocity {impact_velocity:g} needs a Hertz compression beyond "
                          f"R/2: too fast for the 2D Hertz estimate")
     return brentq(lambda h: work(h) - energy, 1e-12, upper, rtol=1e-8)
+
+
+def gerl_zippelius_compression(force, sigma=POISSON_RATIO, young=1.0, radius=1.0):
+    """h (length) of Gerl and Zippelius' disk on a wall, h = (F / (pi Y)) [ln(4 pi Y R / F) - 1 - sigma]:
+    the same logarithm as the seed's law, another constant (1 + sigma for 1 + ln(1 - sigma^2))."""
+    force = np.asarray(force, dtype=float) if np.ndim(force) else float(force)
+    log = np.log if np.ndim(force) else math.log
+    return force / (math.pi * young) * (log(4.0 * math.pi * young * radius / force) - 1.0 - sigma)

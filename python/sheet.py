@@ -157,7 +157,7 @@ def row_name(fields, seeds=None):
 
 def expand(entry):
     """One entry -> a dict per combination of its list values (in the entry's order)."""
-    plain = {k: v for k, v in entry.items() if k not in ("vary", "thermal", "tolerance")}
+    plain = {k: v for k, v in entry.items() if k not in ("vary", "thermal", "tolerance", "temperatures")}
     keys = list(plain)
     choices = [v if isinstance(v, list) else [v] for v in plain.values()]
     return [dict(zip(keys, combo)) for combo in itertools.product(*choices)]
@@ -190,6 +190,7 @@ def build_sheet(profile, calibration=None):
     for study, key in simple:
         section = profile[study]
         for entry in section[key]:
+            _sweep_keys_only(study, entry)
             for fields in expand(entry):
                 for v in section["velocities"]:
                     _impact(sheet, study, fields | {"velocity": v}, {}, _tolerance(section, entry))
@@ -206,6 +207,13 @@ def _once_each(study, keys, what):
         raise SceneError(f"config, study {study}: one entry per {what}, but {repeated[0]} comes twice")
 
 
+def _sweep_keys_only(study, entry):
+    """Refuse the temperature sweep's own entry keys in another study, where they would be ignored."""
+    for key in ("thermal", "temperatures"):
+        if key in entry:
+            raise SceneError(f"config, study {study}: `{key}` belongs to temperature_sweep entries only")
+
+
 def _temperature_sweep(sheet, sweep):
     _once_each("temperature_sweep", [e["model"] for e in sweep["models"]], "model")
     seeds = tuple(range(1, sweep["samples"] + 1))
@@ -217,7 +225,7 @@ def _temperature_sweep(sheet, sweep):
         for fields in expand(entry):
             for v in velocities:
                 _impact(sheet, "temperature_sweep", fields | {"velocity": v}, {"role": "reference"}, tolerance)
-                for t in sweep["temperatures"]:
+                for t in entry.get("temperatures", sweep["temperatures"]):
                     group = fields | thermal | {"temperature": t, "velocity": v}
                     sheet.add(Row("temperature_sweep", row_name(group, seeds), group,
                                   {"study": "temperature_sweep", "role": "sample"}, seeds, thermal_tolerance))
@@ -231,6 +239,7 @@ def _a_vs_b(sheet, study):
     _once_each("a_vs_b", [(e["model"], next(iter(e.get("vary") or {"none": 0}))) for e in study["series"]],
                "(model, varied knob)")
     for number, entry in enumerate(study["series"], 1):
+        _sweep_keys_only("a_vs_b", entry)
         vary = entry.get("vary") or {"none": [None]}
         (knob, values), = vary.items()
         for fields in expand(entry):

@@ -53,7 +53,13 @@ $defs:
         additionalProperties: {type: array, minItems: 1, uniqueItems: true}
       thermal:
         type: object
-        description: settings of the T > 0 samples only
+        description: settings of the T > 0 samples only (temperature_sweep)
+      temperatures:
+        type: array
+        description: this entry's temperatures instead of the sweep's (temperature_sweep)
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
       tolerance: {$ref: "#/$defs/tolerance"}
     additionalProperties:
       anyOf:

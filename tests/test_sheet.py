@@ -33,7 +33,8 @@ def test_quick_sheet_counts(profiles):
     sweep = quick["temperature_sweep"]
     velocities = set(sweep["velocities"]) | set(sweep["low_velocities"])
     groups = sheet.select("temperature_sweep", groups=True)
-    assert len(groups) == len(sweep["models"]) * len(velocities) * len(sweep["temperatures"])
+    temperatures = sum(len(entry.get("temperatures", sweep["temperatures"])) for entry in sweep["models"])
+    assert len(groups) == temperatures * len(velocities)
     assert all(row.seeds == tuple(range(1, sweep["samples"] + 1)) for row in groups)
     assert all(row.tags["role"] == "sample" for row in groups)
     assert len(sheet.select("temperature_sweep", role="reference")) == len(sweep["models"]) * len(velocities)
@@ -45,6 +46,25 @@ def test_thermal_settings_apply_to_samples_only(profiles):
     lattice = [r for r in sheet.select("temperature_sweep") if r.model == "A"]
     assert {r.scene(1).dt for r in lattice if r.seeds} == {thermal_dt}
     assert {r.scene().dt for r in lattice if not r.seeds} == {lattice[0].scene(1).spec.default_dt}
+
+
+def test_a_sweep_entry_may_run_its_own_temperatures(profiles):
+    profile = yaml.safe_load(yaml.safe_dump(profiles["quick"]))
+    profile["temperature_sweep"]["models"][0]["temperatures"] = [0.04]
+    rows = build_sheet(profile).select("temperature_sweep", groups=True)
+    model = profile["temperature_sweep"]["models"][0]["model"]
+    assert {r.scene(1).temperature for r in rows if r.model == model} == {0.04}
+    other = profile["temperature_sweep"]["models"][1]["model"]
+    assert {r.scene(1).temperature for r in rows if r.model == other} == set(profile["temperature_sweep"]["temperatures"])
+
+
+@pytest.mark.parametrize("study, key", [("cor_vs_velocity", "models"), ("a_vs_b", "series")])
+@pytest.mark.parametrize("extra", [{"temperatures": [0.03]}, {"thermal": {"dt": 1e-3}}])
+def test_sweep_only_keys_are_refused_elsewhere(profiles, study, key, extra):
+    profile = yaml.safe_load(yaml.safe_dump(profiles["quick"]))
+    profile[study][key][0].update(extra)
+    with pytest.raises(SceneError, match="temperature_sweep entries only"):
+        build_sheet(profile)
 
 
 def test_command_line_of_a_row_runs_exactly_its_scene(profiles):

@@ -1,0 +1,112 @@
+"""Model L pressed quasi-statically onto the wall: the equilibrium of the linearised network
+under a uniform body force (the inertial load of a decelerating disk) balanced by the wall.
+
+Lattice units (m = kappa = d0 = 1). The wall is the impact's, V0 (exp(-a y) - exp(-a)) on
+every site below y = 1 d0. Each site carries the downward force F / N, so the wall pushes
+back with F in total. The equilibrium minimises
+
+    E(u) = u.K u / 2 + sum_i V(y_i) + (F / N) sum_i y_i,    y_i = rest height + u_iy,
+
+found by Newton's method with a sparse solve per iteration (the Hessian is K plus the wall's
+curvature on the y-coordinates). The horizontal translation and the rotation are the
+Hessian's null space; the load and the disk are mirror-symmetric about x = 0, so the
+solution has u_x = 0 on that axis, and pinning u_x of two sites on it removes both.
+"""
+
+import math
+
+import numpy as np
+from scipy import sparse
+from scipy.sparse.linalg import spsolve
+
+from .dynamics import WALL_CUTOFF
+from .network import stiffness_matrix
+
+STEP_TOLERANCE = 1e-9   # d0: converged when a Newton step moves no site further (h is 1e-2 to 1 d0)
+MAX_ITERATIONS = 50
+
+
+class StaticSolveError(RuntimeError):
+    """The Newton iteration did not converge."""
+
+
+def _wall_terms(y, decay, strength):
+    """(energy, dV/dy, d2V/dy2) of the wall at heights y."""
+    near = y < WALL_CUTOFF
+    boltzmann = np.where(near, strength * np.exp(-decay * np.minimum(y, WALL_CUTOFF)), 0.0)
+    energy = float(np.sum(np.where(near, boltzmann - strength * math.exp(-decay * WALL_CUTOFF), 0.0)))
+    return energy, -decay * boltzmann, decay * decay * boltzmann
+
+
+def axis_sites(positions):
+    """Two sites on the mirror axis x = 0, as far apart as the disk allows (lowest and highest)."""
+    on_axis = np.flatnonzero(np.abs(positions[:, 0]) < 1e-9)
+    if on_axis.size < 2:
+        raise ValueError("the static solve needs a disk that is mirror-symmetric about x = 0 (lattice angle 0 or 30)")
+    heights = positions[on_axis, 1]
+    return on_axis[np.argmin(heights)], on_axis[np.argmax(heights)]
+
+
+def press(disk, force, wall_decay, wall_strength):
+    """Equilibrium of `disk` (a LatticeDisk) under total load `force` (kappa d0).
+
+    Returns dict(positions (N, 2) with the wall at y = 0, compression h (d0): the rest distance
+    from the centre of mass down to the lowest site minus the loaded one, lowest height,
+    wall force, iterations, residual (the largest force imbalance on a site, kappa d0: round-off
+    stops it near 1e-11, where h has converged to 1e-9 relative)).
+    """
+    if not force > 0:
+        raise ValueError(f"the load must be > 0, got {force!r}")
+    n = disk.n_points
+    per_site = force / n
+    lowest = disk.positions[:, 1].min()
+    bottom = int(np.sum(disk.positions[:, 1] < lowest + 1e-9))
+    # start: the rigid disk whose bottom row alone carries the load
+    start = math.log(wall_decay * wall_strength * bottom / force) / wall_decay
+    if not 0 < start < WALL_CUTOFF:
+        raise ValueError(f"load {force:g} kappa d0 is outside the wall's range (start height {start:g} d0)")
+    rest = disk.positions + np.array([0.0, start - lowest])
+    stiffness = stiffness_matrix(rest, disk.bonds)
+    pinned = 2 * np.array(axis_sites(rest))                      # their x-coordinates
+    free = np.setdiff1d(np.arange(2 * n), pinned)
+    u = np.zeros(2 * n)
+
+    def energy_and_gradient(u):
+        y = rest[:, 1] + u[1::2]
+        wall_energy, slope, curvature = _wall_terms(y, wall_decay, wall_strength)
+        ku = stiffness @ u
+        gradient = ku.copy()
+        gradient[1::2] += slope + per_site
+        energy = 0.5 * float(u @ ku) + wall_energy + per_site * float(np.sum(y))
+        return energy, gradient, curvature
+
+    energy, gradient, curvature = energy_and_gradient(u)
+    for iteration in range(1, MAX_ITERATIONS + 1):
+        hessian = stiffness + sparse.diags(np.ravel(np.column_stack((np.zeros(n), curvature))))
+        reduced = hessian.tocsr()[free][:, free]
+        step = np.zeros(2 * n)
+        step[free] = spsolve(reduced.tocsc(), -gradient[free])
+        scale = 1.0
+        while True:  # backtrack: the exponential wall punishes a full step that overshoots
+            trial = u + scale * step
+            new_energy, new_gradient, new_curvature = energy_and_gradient(trial)
+            if new_energy <= energy + 1e-4 * scale * float(gradient @ step) or scale < 1e-12:
+                break
+            scale *= 0.5
+        u, energy, gradient, curvature = trial, new_energy, new_gradient, new_curvature
+        residual = float(np.max(np.abs(gradient[free])))
+        if scale * float(np.max(np.abs(step))) < STEP_TOLERANCE:
+            break
+    else:
+        raise StaticSolveError(f"model L static solve: residual {residual:.3g} after {MAX_ITERATIONS} iterations")
+    positions = rest + u.reshape(n, 2)
+    return summarise(disk, positions, wall_decay, wall_strength) | {
+        "iterations": iteration, "residual": residual}
+
+
+def summarise(disk, positions, wall_decay, wall_strength):
+    """The compression h, lowest height and wall force of an equilibrium `positions` (wall at y = 0)."""
+    _, slope, _ = _wall_terms(positions[:, 1], wall_decay, wall_strength)
+    ycm, ymin = float(positions[:, 1].mean()), float(positions[:, 1].min())
+    return {"positions": positions, "compression": disk.rim_depth - (ycm - ymin),
+            "lowest_height": ymin, "wall_force": float(-slope.sum())}
