@@ -37,6 +37,11 @@ profiles:
         - {model: L, radius: 8, dt: 3.2e-3}     # linear springs: no plastic drop expected
         - {model: B, modes: 437}
       deformed_example: {model: A, radius: 8, temperature: 0.05, velocity: 0.2, seed: 1}
+    static_contact:                # figure 2's static law: the disk pressed onto the wall by a body force
+      loads: [1.0e-4, 1.0e-2, 5]   # F/(Y R): first, last, count (log-spaced)
+      models:
+        - {model: A, radius: [10]}           # LAMMPS minimize (lammps_inputs/static_A.lmp)
+        - {model: L, radius: [10, 20]}       # Newton on the linearised network
     a_vs_b:                        # why figure 1's models differ: one knob at a time, T = 0
       velocities: [0.1]
       series:                      # `vary`: the knob this series changes, and its values
@@ -82,6 +87,11 @@ profiles:
       # and at 1e-3 that bound admits no larger step (results/calibration, tolerance.bias_bound;
       # at 0.002c, T = 0.03 the bias is resolved: 31 +- 15 dt^2, 3e-4 at this step).
       deformed_example: {model: A, radius: 20, temperature: 0.03, velocity: 0.22, seed: 1, tolerance: null}   # the seed's figure 6(a), at the paper's step: a hot disk is chaotic, another step is another disk
+    static_contact:                # figure 2's static law, against the seed's 2D Hertz law and Gerl-Zippelius'
+      loads: [1.0e-4, 1.0e-2, 9]   # F/(Y R): first, last, count (log-spaced)
+      models:
+        - {model: A, radius: [40, 80]}
+        - {model: L, radius: [40, 80, 160]}  # R = 160: 92k sites, about 80 s a load
     a_vs_b:
       tolerance: 1.0e-4            # the knob effects quoted are 1e-3 and more
       velocities: [0.01, 0.1, 0.2]

@@ -5,13 +5,14 @@
     theory OUT.csv V...                     contact times of the continuum theories
     summary OUT.json --cor CSV --contact CSV --force CSV --avb CSV [--compare CURVE CURVE]
     figure1 COR.csv OUT.png                 (and OUT.pdf)
-    figure2 FORCE.csv OUT.png
+    figure2 FORCE.csv OUT.png [--static STATIC.csv]
+    static-contact OUT.csv OUT.json STATIC.csv...   the static contact law's runs in one table
     figure3 CONTACT.csv THEORY.csv OUT.png
     critical SWEEP.csv OUT.csv OUT.json --high V... --low V...
     figure4 SWEEP.csv CRITICAL.csv OUT.png
     figure5 CRITICAL.csv CRITICAL.json OUT.png
     figure6 RECORD.json OUT.png             (a record with its .npz and .final.data beside it)
-    figure7 A_VS_B.csv OUT.png
+    figure7 A_VS_B.csv OUT.png [--summary SUMMARY.json]
     calibration TABLE.csv OUTDIR            figures 8 and 9 (PNG and PDF), stability.csv, speedup.csv
 """
 
@@ -20,7 +21,7 @@ import json
 from pathlib import Path
 import sys
 
-from . import calibration, figures, series, summary, tables, temperature, theory
+from . import calibration, figures, series, static, summary, tables, temperature, theory
 from .fits import contact_time_fit
 
 
@@ -46,6 +47,7 @@ def _theory(args):
 def _summary(args):
     result = {
         "figure1": summary.cor_summary(tables.read_csv(args.cor), args.compare),
+        "decomposition": summary.decomposition(tables.read_csv(args.cor), args.compare) if args.compare else None,
         "figure2": summary.force_summary(tables.read_csv(args.force)),
         "figure3": summary.contact_time_summary(tables.read_csv(args.contact)),
         "a_vs_b": summary.a_vs_b_summary(tables.read_csv(args.avb)),
@@ -58,7 +60,14 @@ def _figure1(args):
 
 
 def _figure2(args):
-    figures.figure_force_vs_compression(tables.read_csv(args.table), args.out)
+    static_rows = tables.read_csv(args.static) if args.static else None
+    figures.figure_force_vs_compression(tables.read_csv(args.table), args.out, static_rows)
+
+
+def _static_contact(args):
+    rows = [row for path in args.runs for row in tables.read_csv(path)]
+    tables.write_csv(args.out, rows)
+    Path(args.summary).write_text(json.dumps(_finite_or_null(static.static_summary(rows)), indent=2) + "\n")
 
 
 def _figure3(args):
@@ -133,7 +142,8 @@ def _figure6(args):
 
 
 def _figure7(args):
-    figures.figure_a_vs_b(tables.read_csv(args.table), args.out)
+    decomposition = json.loads(Path(args.summary).read_text()).get("decomposition") if args.summary else None
+    figures.figure_a_vs_b(tables.read_csv(args.table), args.out, decomposition)
 
 
 def _calibration(args):
@@ -166,6 +176,11 @@ def build_parser():
     p.add_argument("--high", nargs="+", type=float, required=True, help="velocities for v_cr")
     p.add_argument("--low", nargs="+", type=float, required=True, help="velocities for COR > 1")
     p.set_defaults(func=_critical)
+    p = commands.add_parser("static-contact")
+    p.add_argument("out", type=Path)
+    p.add_argument("summary", type=Path)
+    p.add_argument("runs", nargs="+", type=Path)
+    p.set_defaults(func=_static_contact)
     p = commands.add_parser("calibration")
     p.add_argument("table", type=Path)
     p.add_argument("outdir", type=Path)
@@ -180,6 +195,10 @@ def build_parser():
         for item in inputs:
             p.add_argument(item, type=Path)
         p.add_argument("out", type=Path)
+        if name == "figure2":
+            p.add_argument("--static", type=Path, help="the static contact law's table (static-contact)")
+        if name == "figure7":
+            p.add_argument("--summary", type=Path, help="summary.json: its decomposition A - B = (A - L) + (L - B) against v")
         p.set_defaults(func=func)
     return parser
 

@@ -4,6 +4,7 @@ from collections import defaultdict
 from pathlib import Path
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -66,8 +67,11 @@ def figure_cor_vs_velocity(rows, png_path):
         save(fig, png_path, rows)
 
 
-def figure_force_vs_compression(rows, png_path):
-    """Figure 2: wall force against compression, one panel per (curve, impact velocity).
+def figure_force_vs_compression(rows, png_path, static_rows=None):
+    """Figure 2: wall force against compression, one panel per (curve, impact velocity), and
+    with static_rows (the static contact law's table) two panels of the disk pressed
+    quasi-statically onto the wall: h against F beside the two 2D laws, and h's deviation
+    from each.
 
     rows: the force-series table (analysis.series.COLUMNS).
     """
@@ -75,8 +79,9 @@ def figure_force_vs_compression(rows, png_path):
     for row in rows:
         runs[(row["label"], row["impact_velocity"])].append(row)
     keys = sorted(runs, key=lambda key: (key[0], -key[1]))
+    panels = len(keys) + (2 if static_rows else 0)
     with plt.rc_context(STYLE):
-        fig, axes = plt.subplots(1, len(keys), figsize=(5 * len(keys), 4), squeeze=False)
+        fig, axes = plt.subplots(1, panels, figsize=(5 * panels, 4), squeeze=False, layout="constrained")
         for ax, (label, velocity) in zip(axes[0], keys):
             run = runs[(label, velocity)]
             h = np.array([r["indentation"] for r in run])
@@ -93,7 +98,48 @@ def figure_force_vs_compression(rows, png_path):
             ax.set_ylabel("wall force $F/(YR)$")
             ax.set_title(f"$v = {velocity:g}\\,c$, $e = {first['cor']:.4f}$")
             ax.legend(fontsize=8)
+        if static_rows:
+            _static_panels(axes[0][len(keys)], axes[0][len(keys) + 1], static_rows)
         save(fig, png_path, rows)
+
+
+def _static_panels(ax_law, ax_deviation, rows):
+    """The static contact law: h/R against F/(YR) (log-log) with both 2D laws, and h / h_law - 1."""
+    by_run = defaultdict(list)
+    for row in rows:
+        by_run[(row["model"], int(row["radius"]))].append(row)
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    radii = sorted({radius for _, radius in by_run})
+    loads = np.array(sorted({r["load"] for r in rows}))
+    grid = np.geomspace(loads.min(), loads.max(), 100)
+    ax_law.plot(grid, theory.hertz_compression(grid), "k-", lw=1.2, label="2D Hertz (seed eq.)")
+    ax_law.plot(grid, theory.gerl_zippelius_compression(grid), "k--", lw=1.2,
+                label=r"Gerl-Zippelius: $\frac{F}{\pi Y}[\ln\frac{4\pi YR}{F} - 1 - \sigma]$")
+    for (model, radius), run in sorted(by_run.items()):
+        run.sort(key=lambda r: r["load"])
+        colour = colours[radii.index(radius) % len(colours)]
+        marker, line = ("o", "-") if model == "A" else ("^", ":")
+        f = [r["load"] for r in run]
+        label = f"{models.get(model).label}, R = {radius}"
+        ax_law.plot(f, [r["compression"] for r in run], marker + line, color=colour, ms=4, lw=0.8, label=label)
+        ax_deviation.plot(f, [r["deviation_hertz"] for r in run], marker + line, color=colour, ms=4, lw=0.8,
+                          label=f"{label}: against Hertz")
+        ax_deviation.plot(f, [r["deviation_gerl_zippelius"] for r in run], marker + line, color=colour, ms=4,
+                          lw=0.8, mfc="none", label=f"{label}: against Gerl-Zippelius (open)")
+    ax_law.set_xscale("log")
+    ax_law.set_yscale("log")
+    ax_law.set_xlabel("static load $F/(YR)$ (a body force balanced by the wall)")
+    ax_law.set_ylabel("compression $h/R$")
+    ax_law.set_title("static contact law")
+    ax_law.legend(fontsize=7)
+    ax_deviation.axhline(0.0, color="k", lw=0.8)
+    ax_deviation.set_xscale("log")
+    ax_deviation.set_xlabel("static load $F/(YR)$")
+    ax_deviation.set_ylabel(r"$h / h_{\mathrm{law}} - 1$")
+    ax_deviation.set_title("lattice against the laws (filled: Hertz, open: G-Z)")
+    handles, labels = ax_deviation.get_legend_handles_labels()
+    keep = [k for k, text in enumerate(labels) if text.endswith("Hertz")]
+    ax_deviation.legend([handles[k] for k in keep], [labels[k].replace(": against Hertz", "") for k in keep], fontsize=7)
 
 
 def figure_contact_time(rows, theory_rows, fit, png_path):
@@ -140,7 +186,7 @@ def figure_cor_vs_scaled_velocity(rows, critical_rows, png_path):
     names = sorted(labels)
     scaled = {m: any(np.isfinite(v_cr.get((m, t), np.nan)) for (mm, t) in groups if mm == m) for m in names}
     with plt.rc_context(STYLE):
-        fig, axes = plt.subplots(1, len(names), figsize=(5.5 * len(names), 4.2), squeeze=False)
+        fig, axes = plt.subplots(1, len(names), figsize=(5 * len(names), 4.4), squeeze=False, layout="constrained")
         panels = dict(zip(names, axes[0]))
         for (model, temperature), by_v in sorted(groups.items()):
             v = np.array(sorted(by_v))
@@ -154,10 +200,15 @@ def figure_cor_vs_scaled_velocity(rows, critical_rows, png_path):
                                        lw=0.8, label=label)
             elif not scaled[model]:
                 panels[model].errorbar(v, mean, yerr=error, marker="o", ms=3, capsize=2, lw=0.8, label=label)
-        for model, ax in panels.items():
+        for number, (model, ax) in enumerate(panels.items()):
             ax.set_xscale("log")
             ax.set_yscale("log")
-            ax.set_ylabel("coefficient of restitution $e$ (sample mean)")
+            # plain numbers on the COR axis: a narrow log range otherwise gets long 'a x 10^-1' labels
+            ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%.2g"))
+            ax.yaxis.set_minor_formatter(matplotlib.ticker.FormatStrFormatter("%.2g"))
+            ax.tick_params(axis="y", which="minor", labelsize=7)
+            if number == 0:
+                ax.set_ylabel("coefficient of restitution $e$ (sample mean)")
             if ax.has_data():
                 ax.legend(fontsize=8)
             else:
@@ -168,7 +219,6 @@ def figure_cor_vs_scaled_velocity(rows, critical_rows, png_path):
             else:
                 ax.set_xlabel("impact velocity $v/c$")
                 ax.set_title(f"{labels[model]} (no critical velocity)")
-        fig.tight_layout()
         save(fig, png_path, rows)
 
 
@@ -229,15 +279,18 @@ def figure_deformed_disk(final_positions, initial_positions, radius, inverted_po
         save(fig, png_path)
 
 
-def figure_a_vs_b(rows, png_path):
+def figure_a_vs_b(rows, png_path, decomposition=None):
     """Figure 7: the lattice model's COR against each knob that separates it from the continuum
-    model, per velocity. Runs are picked by their tags (series knob and value)."""
+    model, per velocity. Runs are picked by their tags (series knob and value). With
+    `decomposition` (summary.json's), a fourth panel: A - B = (A - L) + (L - B) against v."""
     velocities = sorted({r["impact_velocity"] for r in rows})
     colours = dict(zip(velocities, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
     reference = variant_radius(rows)
     labels = {r["model"]: models.get(r["model"]).label for r in rows}
     with plt.rc_context(STYLE):
-        fig, (ax_r, ax_w, ax_t) = plt.subplots(1, 3, figsize=(14, 4))
+        fig, axes = plt.subplots(1, 4 if decomposition else 3, figsize=(18.5 if decomposition else 14, 4.2),
+                                 layout="constrained")
+        ax_r, ax_w, ax_t = axes[:3]
         for v in velocities:
             colour = colours[v]
             at_v = [r for r in rows if r["impact_velocity"] == v]
@@ -270,8 +323,31 @@ def figure_a_vs_b(rows, png_path):
         ax_w.set_title("wall stiffness")
         ax_t.set_xlabel("lattice angle (degrees; 0: a bond along the wall)")
         ax_t.set_title(f"faceted rim: orientation, R = {reference}")
+        ax_w.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())  # 2e3, 3e3, 4e3 ran together
         for ax in (ax_r, ax_w, ax_t):
             ax.set_ylabel("COR $e$")
             ax.legend(fontsize=7)
-        fig.tight_layout()
+        if decomposition:
+            _decomposition_panel(axes[3], decomposition)
         save(fig, png_path, rows)
+
+
+def _decomposition_panel(ax, decomposition):
+    """A - B, A - L (the springs' nonlinearity) and L - B (the lattice's discreteness) against v."""
+    first, linear, second = decomposition["curves"]
+    table = {float(v): entry for v, entry in decomposition["by_velocity"].items()}
+    plastic = sorted(x for x in table if table[x]["A_plastic"])
+    v = np.array(sorted(x for x in table if x not in plastic))   # a plastic A is off any elastic scale
+    for key, style, label in (("A_minus_B", "ko-", f"A - B ({first} - {second})"),
+                              ("A_minus_L", "s--", f"A - L: the springs' nonlinearity ({linear})"),
+                              ("L_minus_B", "^:", "L - B: the lattice's discreteness")):
+        ax.plot(v, [table[x][key] for x in v], style, ms=4, lw=1, label=label)
+    if plastic:
+        ax.text(0.02, 0.02, "left out, A plastic: " + ", ".join(f"{x:g} c" for x in plastic),
+                transform=ax.transAxes, fontsize=7, color="tab:red")
+    ax.axhline(0.0, color="0.5", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_xlabel("impact velocity $v/c$ (figure 1's runs)")
+    ax.set_ylabel("COR difference")
+    ax.set_title("A - B = (A - L) + (L - B)")
+    ax.legend(fontsize=7)

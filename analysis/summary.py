@@ -63,6 +63,28 @@ def cor_summary(rows, compare=None):
     return summary
 
 
+def decomposition(rows, compare):
+    """A - B = (A - L) + (L - B) against v, from the figure-1 table: `compare` = (the lattice
+    curve A, the continuum curve B); L is model L's curve at A's radius. Per velocity the three
+    CORs, the three differences and the share (A - L) / (A - B) of the springs' nonlinearity;
+    None without a matching model L curve."""
+    first, second = compare
+    curves = defaultdict(dict)
+    radius = {}
+    for row in rows:
+        curves[row["curve"]][row["impact_velocity"]] = (row["cor"], is_plastic(row))
+        radius[row["curve"]] = row.get("radius")
+    linear = next((c for c in curves if c.split()[0] == "L" and radius.get(c) == radius.get(first)), None)
+    if linear is None or first not in curves or second not in curves:
+        return None
+    table = {}
+    for v in sorted(set(curves[first]) & set(curves[linear]) & set(curves[second])):
+        (a, plastic), (l, _), (b, _) = curves[first][v], curves[linear][v], curves[second][v]
+        table[v] = {"A": a, "L": l, "B": b, "A_minus_B": a - b, "A_minus_L": a - l, "L_minus_B": l - b,
+                    "nonlinear_share": (a - l) / (a - b) if a != b else None, "A_plastic": plastic}
+    return {"curves": [first, linear, second], "by_velocity": table}
+
+
 def _radius_key(row):
     """The disk radius of a row in its model's length unit, as an int where it is one."""
     radius = row["disk_radius"]

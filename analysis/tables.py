@@ -31,7 +31,8 @@ class RecordTable(RecordAnalysis):
         row = {"model": record.model, "curve": spec.curve_label(record.curve_params),
                "label": spec.legend_label(record.curve_params)}
         row.update({name: record.params[name] for name in SHARED[3:]})
-        row.update({knob.name: record.params.get(knob.name) for knob in spec.knobs})
+        # a knob newer than the record: the record's code ran what the knob's default still runs
+        row.update({knob.name: record.params.get(knob.name, knob.default) for knob in spec.knobs})
         row.update({name: getattr(record, name) for name in MEASURES})
         row["disk_radius"] = spec.disk_radius(record.params)
         row["temperature_points"] = record.settings.get("temperature_points")

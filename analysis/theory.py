@@ -19,7 +19,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from diskimpact.defaults import POISSON_RATIO
-from diskimpact.hertz import hertz_compression, hertz_force  # noqa: F401 (public here too)
+from diskimpact.hertz import gerl_zippelius_compression, hertz_compression, hertz_force  # noqa: F401 (public here too)
 
 
 def quasistatic_force(compression, rate=0.0, damping=0.0):

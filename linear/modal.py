@@ -9,8 +9,8 @@ translation and the rotation are never excited by a wall that pushes every site 
 on a disk that is mirror-symmetric about its vertical axis (lattice_angle 0 or 30, T = 0),
 which is what this form is for. The wall acts on the sites of a contact window, those whose
 rest height is within `window` of the lowest; a run stops with an error if a site outside it
-comes within reach of the wall. Dense: for disks up to R of about 15; the real-space form is
-the one for big disks.
+comes within reach of the wall. Dense: for disks up to R of about 25 (MAX_RADIUS); the
+real-space form is the one for big disks. Model L's knob form = modes runs it.
 """
 
 import math
@@ -22,6 +22,8 @@ from ..lammps_files import gap_for
 from .dynamics import WALL_CUTOFF
 from .network import stiffness_matrix
 
+MAX_RADIUS = 25   # d0: 2N = 4.4k, a dense eigendecomposition of a minute
+
 
 def normal_modes(positions, bonds):
     """(omega (K,), shapes (2N, K)) of the internal modes: the eigenvectors of the stiffness
@@ -32,8 +34,9 @@ def normal_modes(positions, bonds):
 
 
 def run(disk, scene, window=None):
-    """(cor, steps, series) of one T = 0 impact; window: rest height above the lowest site
-    (d0) of the sites the wall acts on (None: all)."""
+    """Integrate one T = 0 impact of the linearised `disk` in its normal modes; return (result
+    dict, series dict, final positions) as diskimpact.linear.dynamics.run does. window: rest
+    height above the lowest site (d0) of the sites the wall acts on (None: all)."""
     if scene.temperature > 0:
         raise ValueError("the modal form of model L is for T = 0 (it leaves out the rotation)")
     v, a, v0, dt = scene.impact_velocity, scene.wall_decay, scene.wall_strength, scene.dt
@@ -45,6 +48,7 @@ def run(disk, scene, window=None):
     near = np.ones(n, dtype=bool) if window is None else lowest <= window
     rest_y, shape_y = rest[near, 1], shapes[1::2][near]        # y-rows of the windowed sites
     mass = float(n)
+    start_height = float(rest[:, 1].mean())                    # the internal modes leave the centre of mass
     cos, sin = np.cos(omega * dt), np.sin(omega * dt)
     y0, p0 = 0.0, -mass * v                                      # shift of every site, momentum
     q, p = np.zeros_like(omega), np.zeros_like(omega)
@@ -57,7 +61,7 @@ def run(disk, scene, window=None):
         energy = float(np.sum(push[close])) / a - v0 * math.exp(-a * WALL_CUTOFF) * int(close.sum())
         return energy, float(push.sum()), shape_y.T @ push, float(heights.min())
 
-    energy, force0, force_q, _ = wall(y0, q)
+    energy, force0, force_q, lowest_height = wall(y0, q)
     energy0 = 0.5 * p0 * p0 / mass + energy
     rows, step = [], 0
     while step < scene.max_steps:
@@ -72,7 +76,7 @@ def run(disk, scene, window=None):
         step += scene.sample_every
         total = 0.5 * p0 * p0 / mass + 0.5 * float(p @ p + (omega * q) @ (omega * q)) + energy
         drift = (total - energy0) / energy0
-        rows.append((step * dt, p0 / mass, force0, energy, drift))
+        rows.append((step * dt, start_height + y0, p0 / mass, lowest_height, force0, energy, drift))
         if not math.isfinite(drift) or abs(drift) > scene.energy_drift_bound:
             raise InstabilityError(f"model L (modes), v = {v} c: energy drift {drift:.3g} at step {step}")
         if lowest_height <= 0:
@@ -83,6 +87,10 @@ def run(disk, scene, window=None):
                 raise InstabilityError(f"model L (modes): a site outside the contact window ({window} d0) "
                                        f"reached the wall's range at step {step}; widen the window")
         if p0 > 0 and energy < threshold:
-            series = dict(zip(("time", "vcm", "force", "wall_energy", "drift"), map(np.array, zip(*rows))))
-            return p0 / mass / v, step, series
+            series = dict(zip(("time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift"),
+                              map(np.array, zip(*rows))))
+            final = rest + np.array([0.0, y0]) + (shapes @ q).reshape(n, 2)
+            result = {"cor": p0 / mass / v, "steps": step, "gap": gap, "drift": drift, "start_height": start_height,
+                      "wall_sites": int(near.sum()), "modes": len(omega)}
+            return result, series, final
     raise ContactNotOverError(f"model L (modes), v = {v} c: contact not over after {scene.max_steps} steps")

@@ -1,35 +1,69 @@
-"""Model L's entry in the model registry: model A's lattice knobs, its own integrator."""
+"""Model L's entry in the model registry: model A's lattice knobs, its own integrators."""
 
 from ..lattice import build_disk
 from ..models import Knob
+from ..models import SceneError
 from ..spring_network import LATTICE_ANGLE, RADIUS, SpringNetworkModel, network_result
+
+FORMS = ("verlet", "modes")
 
 
 class LinearLatticeModel(SpringNetworkModel):
-    """Model L: model A's network with linearised springs, velocity Verlet in real space."""
+    """Model L: model A's network with linearised springs, in real space or in normal modes."""
 
     name = "L"
     label = "model L"
-    description = "model A's network with linearised springs (sparse velocity Verlet, NumPy/SciPy)"
+    description = "model A's network with linearised springs (sparse velocity Verlet or normal modes, NumPy/SciPy)"
     knobs = (
         RADIUS,
         LATTICE_ANGLE,
         Knob("wall_sites", "all", "", "all: the wall acts on every site (model A's); rim: on the sites "
              "with fewer than 6 bonds only (model B's wall acts on its rim)", str, choices=("all", "rim")),
+        Knob("form", "verlet", "", "verlet: velocity Verlet in real space, sparse (any T, any size); modes: "
+             "the network's normal modes, exact free flow and wall kicks on a contact window "
+             "(T = 0, lattice angle 0 or 30, R <= 25, wall on every site)", str, choices=FORMS),
+        Knob("window", 3.0, "d0", "form modes: the wall acts on the sites within this rest height of the lowest",
+             minimum=0.5, maximum=800),
     )
+
+    def validate(self, scene):
+        if scene.form != "modes":
+            return
+        from .modal import MAX_RADIUS
+
+        problems = []
+        if scene.temperature > 0:
+            problems.append("T = 0 (it leaves out the rotation)")
+        if float(scene.lattice_angle) % 30 != 0:
+            problems.append("a lattice mirror-symmetric about the vertical (lattice angle a multiple of 30)")
+        if scene.radius > MAX_RADIUS:
+            problems.append(f"R <= {MAX_RADIUS} d0 (a dense eigendecomposition)")
+        if scene.wall_sites != "all":
+            problems.append("wall_sites all (its contact window is the wall's reach)")
+        if problems:
+            raise SceneError("model L, form modes needs " + "; ".join(problems) + ": use form verlet")
 
     def run(self, scene, verbose=False):
         """Run one impact; raises InstabilityError or ContactNotOverError (no COR then)."""
-        from .dynamics import run
-
         disk = build_disk(scene.radius, float(scene.lattice_angle))
-        result, series, final = run(disk, scene)
-        settings = {"gap": result["gap"], "wall_sites": int(result["wall_sites"]),
-                    "integrator": "velocity Verlet on the linearised network (sparse stiffness matrix)",
+        if scene.form == "modes":
+            from .modal import run
+
+            result, series, final = run(disk, scene, window=float(scene.window))
+            integrator = ("normal modes of the linearised network, exact free flow, Strang-split wall kicks "
+                          f"on the {result['wall_sites']} sites within {scene.window:g} d0 of the lowest")
+            extra = {"modes": int(result["modes"])}
+        else:
+            from .dynamics import run
+
+            result, series, final = run(disk, scene)
+            integrator = "velocity Verlet on the linearised network (sparse stiffness matrix)"
+            extra = {}
+        settings = {"gap": result["gap"], "wall_sites": int(result["wall_sites"]), "integrator": integrator,
                     "wall": "V0 exp(-a y) on every site, shifted to zero at y = 1 d0",
-                    "start_height_of_centre": result["start_height"]}
+                    "start_height_of_centre": result["start_height"]} | extra
         return network_result(scene, disk, result, series, final, settings,
-                              {"wall_sites": "sites", "gap": "d0", "start_height_of_centre": "d0"})
+                              {"wall_sites": "sites", "gap": "d0", "start_height_of_centre": "d0", "modes": "modes"})
 
 
 MODEL = LinearLatticeModel()

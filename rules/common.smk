@@ -72,6 +72,7 @@ def run_args(wildcards):
     return SHEET.get(wildcards.study, wildcards.name).cli_args(CALIBRATION_TABLE)
 
 
+STATIC_DECK = Path("lammps_inputs/static_A.lmp")
 COR = PROFILE["cor_vs_velocity"]
 SWEEP = PROFILE["temperature_sweep"]
 # The curves whose difference the figure-1 summary reports: the first entry minus the last.

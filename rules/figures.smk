@@ -15,14 +15,15 @@ rule figure_cor_vs_velocity:
 
 rule figure_force_vs_compression:
     input:
-        rules.force_series_table.output,
+        force=rules.force_series_table.output,
+        static=rules.static_contact_table.output.table,
     output:
         png=report(f"{OUT}/figures/fig2_force_vs_compression.png", caption="../report/fig2.rst", category="Figures"),
         pdf=f"{OUT}/figures/fig2_force_vs_compression.pdf",
     log:
         f"{OUT}/logs/figures/figure2.log",
     shell:
-        "{ANALYSIS} figure2 {input:q} {output.png:q} 2> {log:q}"
+        "{ANALYSIS} figure2 {input.force:q} {output.png:q} --static {input.static:q} 2> {log:q}"
 
 
 rule figure_contact_time:
@@ -80,11 +81,12 @@ rule figure_deformed_disk:
 
 rule figure_a_vs_b:
     input:
-        rules.a_vs_b_table.output,
+        table=rules.a_vs_b_table.output,
+        summary=rules.summary.output,
     output:
         png=report(f"{OUT}/figures/fig7_a_vs_b.png", caption="../report/fig7.rst", category="Figures"),
         pdf=f"{OUT}/figures/fig7_a_vs_b.pdf",
     log:
         f"{OUT}/logs/figures/figure7.log",
     shell:
-        "{ANALYSIS} figure7 {input:q} {output.png:q} 2> {log:q}"
+        "{ANALYSIS} figure7 {input.table:q} {output.png:q} --summary {input.summary:q} 2> {log:q}"

@@ -99,3 +99,39 @@ rule a_vs_b_table:
         f"{OUT}/logs/tables/a_vs_b_table.log",
     shell:
         "{ANALYSIS} table {output:q} {input:q} 2> {log:q}"
+
+
+# The static contact law (figure 2's static panels): one job per lattice model and radius.
+STATIC = PROFILE["static_contact"]
+STATIC_RUNS = [f"{OUT}/static/{entry['model']}_R{radius}.csv" for entry in STATIC["models"] for radius in entry["radius"]]
+
+
+rule static_contact_run:
+    input:
+        lambda wc: [str(STATIC_DECK)] if wc.model == "A" else [],
+    output:
+        csv=f"{OUT}/static/{{model}}_R{{radius}}.csv",
+        json=f"{OUT}/static/{{model}}_R{{radius}}.json",
+    log:
+        f"{OUT}/logs/static/{{model}}_R{{radius}}.log",
+    wildcard_constraints:
+        model="A|L",
+        radius=r"[0-9]+",
+    params:
+        loads=" ".join(repr(x) for x in STATIC["loads"]),
+    threads: 1
+    shell:
+        "{PYTHON} -m diskimpact.static_contact --model {wildcards.model} --radius {wildcards.radius} "
+        "--loads {params.loads} --out {output.csv:q} 2> {log:q}"
+
+
+rule static_contact_table:
+    input:
+        STATIC_RUNS,
+    output:
+        table=f"{OUT}/tables/static_contact.csv",
+        summary=f"{OUT}/tables/static_contact.json",
+    log:
+        f"{OUT}/logs/tables/static_contact.log",
+    shell:
+        "{ANALYSIS} static-contact {output.table:q} {output.summary:q} {input:q} 2> {log:q}"

@@ -124,7 +124,7 @@ $defs:
     items: {$ref: "#/$defs/entry"}
   profile:
     type: object
-    required: [results, cor_vs_velocity, force_vs_compression, contact_time, temperature_sweep, a_vs_b]
+    required: [results, cor_vs_velocity, force_vs_compression, contact_time, temperature_sweep, static_contact, a_vs_b]
     additionalProperties: false
     properties:
       results: {type: string, minLength: 1}
@@ -171,6 +171,34 @@ $defs:
             allOf:
               - {$ref: "#/$defs/entry"}
               - {required: [model, temperature, velocity, seed]}
+      static_contact:
+        type: object
+        required: [loads, models]
+        additionalProperties: false
+        properties:
+          loads:
+            type: array
+            description: F/(Y R) first, last and count, log-spaced
+            minItems: 3
+            maxItems: 3
+            prefixItems:
+              - {type: number, exclusiveMinimum: 0, maximum: 0.1}
+              - {type: number, exclusiveMinimum: 0, maximum: 0.1}
+              - {type: integer, minimum: 1, maximum: 100}
+          models:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              required: [model, radius]
+              additionalProperties: false
+              properties:
+                model: {enum: [A, L]}
+                radius:
+                  type: array
+                  minItems: 1
+                  uniqueItems: true
+                  items: {type: integer, minimum: 3, maximum: 400}
       a_vs_b:
         type: object
         required: [velocities, series]

@@ -83,3 +83,12 @@ def test_theory_and_model_b_use_this_law():
     assert theory.hertz_force is hertz.hertz_force
     assert theory.hertz_compression is hertz.hertz_compression
     assert rim.quasistatic_compression is hertz.quasistatic_compression
+
+
+def test_gerl_zippelius_differs_from_the_seed_law_by_its_constant_only():
+    from diskimpact.hertz import gerl_zippelius_compression
+
+    f = np.array([1e-4, 1e-3, 1e-2])
+    gap = (hertz.hertz_compression(f) - gerl_zippelius_compression(f)) * math.pi / f
+    assert gap == pytest.approx(np.full(3, math.log(1 / (1 - 1 / 9)) + 1 / 3))
+    assert gerl_zippelius_compression(1e-3) == pytest.approx(float(gerl_zippelius_compression(f)[1]))

@@ -100,9 +100,25 @@ def test_the_two_forms_of_model_l_agree_on_the_cor():
 
     disk = build_disk(10)
     hit = scene(radius=10, impact_velocity=0.1, dt=3.2e-3)
-    modal_cor, _, _ = modal.run(disk, hit, window=3.0)
-    real, _, _ = dynamics.run(disk, hit)
-    assert abs(modal_cor - real["cor"]) < 1e-6
+    modal_result, modal_series, modal_final = modal.run(disk, hit, window=3.0)
+    real, real_series, real_final = dynamics.run(disk, hit)
+    assert abs(modal_result["cor"] - real["cor"]) < 1e-6
+    assert np.max(np.abs(modal_final - real_final)) < 1e-4          # d0: the same disk at the end
+    assert modal_series["ymin"].min() == pytest.approx(real_series["ymin"].min(), abs=1e-5)
+
+
+def test_the_modal_form_runs_through_the_command_line_and_refuses_what_it_cannot_do(tmp_path):
+    out = tmp_path / "modes.json"
+    args = ["impact", "--model", "L", "--radius", "6", "--velocity", "0.1", "--dt", "0.0032"]
+    assert main(args + ["--form", "modes", "--out", str(out)]) == 0
+    assert main(args + ["--out", str(tmp_path / "verlet.json")]) == 0
+    modes, verlet = load_record(out), load_record(tmp_path / "verlet.json")
+    assert modes.params["form"] == "modes" and modes.settings["modes"] == 2 * modes.settings["n_points"] - 3
+    assert abs(modes.cor - verlet.cor) < 1e-6
+    assert abs(modes.contact_time - verlet.contact_time) < 1e-3 * verlet.contact_time
+    assert models.get("L").curve_label(modes.curve_params) == "L R6 dt=0.0032 form=modes"
+    for bad in (["--temperature", "0.01"], ["--radius", "30"], ["--lattice-angle", "10"], ["--wall-sites", "rim"]):
+        assert main(args + ["--form", "modes"] + bad) == 2
 
 
 def test_the_modes_integrated_are_the_hessian_eigenmodes_and_a_narrow_window_is_refused():
@@ -128,3 +144,37 @@ def test_the_wall_on_the_rim_only_gives_the_same_impact_as_on_every_site():
         assert every.settings["wall_sites"] == disk.n_points
         assert rim.settings["wall_sites"] == int(np.sum(disk.coordination() < 6)) < disk.n_points
         assert rim.cor == every.cor
+
+
+def test_the_static_contact_of_the_linear_lattice_balances_the_load_and_is_linear_at_small_loads():
+    from diskimpact.linear.static import press
+
+    disk = build_disk(10)
+    small, double = (press(disk, force, 100.0, 50.0) for force in (1e-3, 2e-3))
+    assert small["wall_force"] == pytest.approx(1e-3, rel=1e-9)
+    assert small["iterations"] < 20 and small["residual"] < 1e-9
+    # mirror-symmetric: the equilibrium is (x -> -x) of itself
+    p = small["positions"]
+    mirrored = {(round(-x, 6), round(y, 3)) for x, y in p}
+    assert mirrored == {(round(x, 6), round(y, 3)) for x, y in p}
+    # the disk is linear, the wall is not: on a fixed contact (the bottom facet) h grows as F
+    assert double["compression"] / small["compression"] == pytest.approx(2.0, rel=2e-2)
+
+
+def test_static_contact_law_models_a_and_l_agree_at_small_loads(tmp_path):
+    """LAMMPS minimize on the nonlinear springs against Newton on the linear ones."""
+    from diskimpact.static_contact import main as static_main
+    from diskimpact.analysis.tables import read_csv
+
+    for model in ("A", "L"):
+        static_main(["--model", model, "--radius", "8", "--loads", "1e-4", "1e-2", "2",
+                     "--out", str(tmp_path / f"{model}.csv")])
+    a, l = (read_csv(tmp_path / f"{m}.csv") for m in ("A", "L"))
+    assert [r["load"] for r in a] == [r["load"] for r in l] == pytest.approx([1e-4, 1e-2])
+    assert a[0]["compression"] == pytest.approx(l[0]["compression"], rel=1e-3)      # strain 1e-4: linear
+    assert abs(a[1]["compression"] / l[1]["compression"] - 1) < 0.05
+    for row in a + l:
+        assert row["wall_force_error"] < 1e-6
+        assert row["log_constant"] == pytest.approx(
+            np.log(4 * np.pi / row["load"]) - np.pi * row["compression"] / row["load"])
+    assert json.loads((tmp_path / "A.json").read_text())["deck_sha256"]

@@ -9,8 +9,8 @@ from diskimpact.analysis import summary
 def row(model, v, cor, knob=None, **fields):
     """A table row as analysis.tables writes it (curve from the registry, tags as tag_*)."""
     base = {"model": model, "impact_velocity": v, "cor": cor, "radius": None, "modes": None,
-            "wall_decay": 100.0 if model == "A" else 500.0, "lattice_angle": 0.0 if model == "A" else None,
-            "dt": 1.6e-3 if model == "A" else 5e-3, "temperature": 0.0, "seed": 1, "tag_knob": knob}
+            "wall_decay": 100.0 if model in ("A", "L") else 500.0, "lattice_angle": 0.0 if model in ("A", "L") else None,
+            "dt": 1.6e-3 if model in ("A", "L") else 5e-3, "temperature": 0.0, "seed": 1, "tag_knob": knob}
     base |= fields
     spec = models.get(model)
     base["curve"] = spec.curve_label(base)
@@ -71,3 +71,17 @@ def test_contact_time_summary_fits_every_radius():
     assert result["plastic_runs_left_out"][0]["radius"] == 80
     assert result["per_radius"][40]["increases_as_velocity_falls"]
     assert result["lattice_time_increases_with_radius"]
+
+
+def test_decomposition_splits_a_minus_b_into_nonlinearity_and_discreteness():
+    rows = [row("A", 0.1, 0.966, radius=20), row("A", 0.25, 0.38, radius=20, plastic=1),
+            row("L", 0.1, 0.959, radius=20), row("L", 0.25, 0.864, radius=20),
+            row("L", 0.1, 0.93, radius=10),
+            row("B", 0.1, 0.951, modes=1189), row("B", 0.25, 0.863, modes=1189)]
+    result = summary.decomposition(rows, ("A R20", "B 1189"))
+    assert result["curves"] == ["A R20", "L R20", "B 1189"]
+    at = result["by_velocity"][0.1]
+    assert at["A_minus_L"] + at["L_minus_B"] == pytest.approx(at["A_minus_B"])
+    assert at["nonlinear_share"] == pytest.approx(0.007 / 0.015)
+    assert result["by_velocity"][0.25]["A_plastic"] is True
+    assert summary.decomposition([r for r in rows if r["model"] != "L"], ("A R20", "B 1189")) is None

@@ -95,6 +95,24 @@ def test_quick_cor_table_is_physical(quick_results):
     assert all(abs(float(row["energy_drift"])) < 1e-5 for row in rows)
 
 
+def test_quick_profile_measures_the_static_law_and_the_decomposition(quick_results):
+    import json
+
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())["profiles"]["quick"]["static_contact"]
+    rows = read_rows(quick_results / "tables" / "static_contact.csv")
+    runs = sum(len(entry["radius"]) for entry in config["models"])
+    assert len(rows) == runs * config["loads"][2]
+    assert all(float(row["wall_force_error"]) < 1e-6 and float(row["compression"]) > 0 for row in rows)
+    summary = json.loads((quick_results / "tables" / "static_contact.json").read_text())
+    assert len(summary["runs"]) == runs
+    decomposition = json.loads((quick_results / "tables" / "summary.json").read_text())["decomposition"]
+    assert decomposition["curves"][1].startswith("L ")
+    for entry in decomposition["by_velocity"].values():
+        assert entry["A_minus_L"] + entry["L_minus_B"] == pytest.approx(entry["A_minus_B"])
+    sweep = read_rows(quick_results / "tables" / "temperature_sweep.csv")
+    assert {row["model"] for row in sweep} == {"A", "B", "L"}
+
+
 def test_quick_contact_times_grow_with_radius(quick_results):
     rows = read_rows(quick_results / "tables" / "contact_time.csv")
     by_velocity = {}

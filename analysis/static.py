@@ -1,0 +1,38 @@
+"""The static contact law's table (diskimpact.static_contact) -> what the ledger quotes."""
+
+from collections import defaultdict
+import math
+
+HERTZ, GERL_ZIPPELIUS = "deviation_hertz", "deviation_gerl_zippelius"
+
+
+def static_summary(rows):
+    """Per model and radius: the largest |h / h_law - 1| of each law, both at the largest load,
+    the log constant there; per radius: model A's h over model L's (the springs' nonlinearity)."""
+    by_run = defaultdict(list)
+    for row in rows:
+        by_run[(row["model"], int(row["radius"]))].append(row)
+    runs = {}
+    for (model, radius), run in sorted(by_run.items()):
+        run.sort(key=lambda r: r["load"])
+        top = run[-1]
+        runs[f"{model} R{radius}"] = {
+            "model": model, "radius": radius, "loads": [run[0]["load"], top["load"]],
+            "largest_deviation_hertz": max((r[HERTZ] for r in run), key=abs),
+            "largest_deviation_gerl_zippelius": max((r[GERL_ZIPPELIUS] for r in run), key=abs),
+            "at_largest_load": {"deviation_hertz": top[HERTZ], "deviation_gerl_zippelius": top[GERL_ZIPPELIUS],
+                                "log_constant": top["log_constant"], "contact_sites": top["contact_sites"],
+                                "contact_width": top["contact_width"], "facet_width": top["facet_width"],
+                                "hertz_contact_width": top["hertz_contact_width"]},
+            "closer": ("gerl_zippelius" if all(abs(r[GERL_ZIPPELIUS]) <= abs(r[HERTZ]) for r in run)
+                       else "hertz" if all(abs(r[HERTZ]) <= abs(r[GERL_ZIPPELIUS]) for r in run) else "neither always"),
+        }
+    nonlinearity = {}
+    for (model, radius), run in by_run.items():
+        if model == "A" and ("L", radius) in by_run:
+            linear = {r["load"]: r["compression"] for r in by_run[("L", radius)]}
+            ratios = [r["compression"] / linear[r["load"]] - 1 for r in run if r["load"] in linear]
+            if ratios:
+                nonlinearity[f"R{radius}"] = {"largest_relative_difference_A_minus_L": max(ratios, key=abs)}
+    return {"runs": runs, "nonlinearity": nonlinearity,
+            "constants": {"hertz": 1 + math.log(1 - 1 / 9), "gerl_zippelius": 1 + 1 / 3}}
