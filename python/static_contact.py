@@ -6,7 +6,7 @@ Each point is an equilibrium of the disk under a uniform body force of total F (
 carries F/N downward, the inertial load of a disk decelerated by the wall) balanced by the
 wall V0 exp(-a y). Model L: the linearised network, solved by Newton's method
 (diskimpact.linear.static). Model A: the nonlinear springs, relaxed by LAMMPS minimize on
-lammps_inputs/static_A.lmp (model A's wall table, stopped at a force norm of 1e-9 F). The compression h is the rest distance from the centre of mass
+lammps_inputs/static_A.lmp (the exact exponential wall, stopped at a force norm of 1e-9 F). The compression h is the rest distance from the centre of mass
 down to the lowest site minus the loaded one (the seed's -u_r(R, 0), the centre of mass
 fixed), so the wall's own softness is left out. Every row says h against the seed's 2D Hertz
 law and against Gerl and Zippelius' form, and the effective constant C of
@@ -28,7 +28,7 @@ import numpy as np
 from . import defaults, units
 from .hertz import gerl_zippelius_compression, hertz_compression
 from .lattice import build_disk
-from .lammps_files import write_disk_data, write_wall_table
+from .lammps_files import write_disk_data
 from .record import git_commit, software_versions
 
 DECK = Path(__file__).resolve().parents[1] / "lammps_inputs" / "static_A.lmp"
@@ -76,15 +76,13 @@ def press_A(disk, force, wall_decay, wall_strength, scratch):
     """Relax model A's disk under `force` with LAMMPS minimize; (positions, h, iterations, fmax, wall force)."""
     from .lammps_driver import lammps_class
 
-    datafile, tablefile = Path(scratch) / "disk.data", Path(scratch) / "wall.table"
+    datafile = Path(scratch) / "disk.data"
     if not datafile.exists():
         write_disk_data(datafile, disk)
-        write_wall_table(tablefile, wall_decay, wall_strength, defaults.WALL_TABLE_POINTS)
     out = Path(scratch) / "static"
     args = ["-nocite", "-log", str(Path(scratch) / "log.lammps"), "-screen", "none"]
     for name, value in {"F": repr(force), "a": repr(wall_decay), "V0": repr(wall_strength),
-                        "datafile": str(datafile), "tablefile": str(tablefile),
-                        "ntable": str(defaults.WALL_TABLE_POINTS), "out": str(out)}.items():
+                        "datafile": str(datafile), "wall": "lepton", "out": str(out)}.items():
         args += ["-var", name, value]
     lmp = lammps_class()(cmdargs=args)
     try:
