@@ -47,6 +47,7 @@ def run(disk, scene, window=None):
     lowest = rest[:, 1] - rest[:, 1].min()
     near = np.ones(n, dtype=bool) if window is None else lowest <= window
     rest_y, shape_y = rest[near, 1], shapes[1::2][near]        # y-rows of the windowed sites
+    rest_out, shape_out = rest[~near, 1], shapes[1::2][~near]  # and of the others, for the guard
     mass = float(n)
     start_height = float(rest[:, 1].mean())                    # the internal modes leave the centre of mass
     cos, sin = np.cos(omega * dt), np.sin(omega * dt)
@@ -82,7 +83,7 @@ def run(disk, scene, window=None):
         if lowest_height <= 0:
             raise InstabilityError(f"model L (modes), v = {v} c: a site reached the wall at step {step}")
         if window is not None:
-            outside = rest[~near, 1] + y0 + shapes[1::2][~near] @ q
+            outside = rest_out + y0 + shape_out @ q
             if outside.size and outside.min() < WALL_CUTOFF:
                 raise InstabilityError(f"model L (modes): a site outside the contact window ({window} d0) "
                                        f"reached the wall's range at step {step}; widen the window")

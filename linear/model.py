@@ -22,8 +22,8 @@ class LinearLatticeModel(SpringNetworkModel):
         Knob("form", "verlet", "", "verlet: velocity Verlet in real space, sparse (any T, any size); modes: "
              "the network's normal modes, exact free flow and wall kicks on a contact window "
              "(T = 0, lattice angle 0 or 30, R <= 25, wall on every site)", str, choices=FORMS),
-        Knob("window", 3.0, "d0", "form modes: the wall acts on the sites within this rest height of the lowest",
-             minimum=0.5, maximum=800),
+        Knob("window", 6.0, "d0", "form modes: the wall acts on the sites within this rest height of the lowest "
+             "(a run stops with an error if another site comes within the wall's reach)", minimum=0.5, maximum=800),
     )
 
     def validate(self, scene):
