@@ -4,14 +4,37 @@ prepare, one call per record, conclude; the results land in `self.results`.
 
 from pathlib import Path
 
-from diskimpact.record import load_record
+from diskimpact.record import RecordError, load_record
+
+
+class UnreadableRecord(RecordError, SystemExit):
+    """A record the analysis cannot use. Caught, it is a RecordError like any other; uncaught,
+    it ends the command (`python -m diskimpact.analysis ...`) with its one-line message and
+    exit status 1, as SystemExit does, instead of a traceback."""
+
+    def __init__(self, message):
+        super().__init__(message)
+        self.code = f"diskimpact.analysis: error: {message}"
+
+
+def read_record(path):
+    """load_record(path) for an analysis: a bad record raises UnreadableRecord, naming the file."""
+    try:
+        return load_record(path)
+    except UnreadableRecord:
+        raise
+    except RecordError as error:
+        raise UnreadableRecord(str(error)) from None
 
 
 class RecordAnalysis:
-    """Subclass and fill in `_prepare`, `_single_record`, `_conclude`."""
+    """Subclass and fill in `_prepare`, `_single_record`, `_conclude`.
+
+    records: record paths (read and checked with read_record) or ImpactRecords.
+    """
 
     def __init__(self, records):
-        self.records = [load_record(r) if isinstance(r, (str, Path)) else r for r in records]
+        self.records = [read_record(r) if isinstance(r, (str, Path)) else r for r in records]
         self.paths = [Path(r) if isinstance(r, (str, Path)) else None for r in records]
         self.results = {}
 

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import numpy as np
 
-from diskimpact.record import load_record
+from .base import read_record
 
 
 def read_final_configuration(record_path):
@@ -17,7 +17,7 @@ def read_final_configuration(record_path):
     import MDAnalysis as mda
 
     record_path = Path(record_path)
-    record = load_record(record_path)
+    record = read_record(record_path)
     universe = mda.Universe(str(record_path.parent / record.outputs["final_data"]), format="DATA",
                             atom_style="id resid type x y z")
     order = np.argsort(universe.atoms.ids)
