@@ -15,6 +15,7 @@ import argparse
 import json
 import math
 from pathlib import Path
+import shlex
 import sys
 
 from . import defaults, models
@@ -192,9 +193,18 @@ def _prepare(args):
     write_wall_table(table, args.wall_decay, defaults.WALL_STRENGTH_RATIO * args.wall_decay,
                      args.table_points)
     print(f"wrote {data} ({disk.n_points} points, {len(disk.bonds)} bonds) and {table}")
-    print(f"run: lmp -in lammps_inputs/impact_A.lmp -var datafile {data} -var tablefile {table} "
-          f"-var a {args.wall_decay:g} -var ntable {args.table_points} -var v 0.1")
+    print(f"run: lmp -in lammps_inputs/impact_A.lmp -var datafile {_deck_argument(data)} "
+          f"-var tablefile {_deck_argument(table)} -var a {args.wall_decay!r} -var ntable {args.table_points} "
+          "-var v 0.1")
     return 0
+
+
+def _deck_argument(path):
+    """`path` as a shell word that the deck reads as one file name (quoted twice if it has a space)."""
+    from .lammps_driver import deck_word
+
+    text = str(path)
+    return shlex.quote(deck_word(text) if any(c.isspace() or c == '"' for c in text) else text)
 
 
 if __name__ == "__main__":

@@ -52,7 +52,9 @@ def lammps_class():
 
 
 def deck_variables(scene, datafile, tablefile, out_prefix):
-    """The -var settings that make the deck run `scene`."""
+    """The -var settings that make the deck run `scene`, its outputs named out_prefix.series.txt,
+    .result.txt and .final.data; every file name quoted (deck_word), so a space in it is safe."""
+    out_prefix = str(out_prefix)
     return {
         "v": repr(float(scene.impact_velocity)),
         "T": repr(float(scene.temperature)),
@@ -62,16 +64,31 @@ def deck_variables(scene, datafile, tablefile, out_prefix):
         "V0": repr(float(scene.wall_strength)),
         "wall": scene.wall_form,
         "ntable": str(scene.table_points),
-        "datafile": str(datafile),
-        "tablefile": str(tablefile),
+        "datafile": deck_word(datafile),
+        "tablefile": deck_word(tablefile),
         "eps": repr(float(scene.gap_tolerance)),
         "margin": repr(THERMAL_MARGIN),
         "every": str(scene.sample_every),
         "maxsteps": str(scene.max_steps),
         "driftmax": repr(float(scene.energy_drift_bound)),
-        "out": str(out_prefix),
+        "seriesfile": deck_word(out_prefix + ".series.txt"),
+        "resultfile": deck_word(out_prefix + ".result.txt"),
+        "finaldata": deck_word(out_prefix + ".final.data"),
         "standalone": "0",
     }
+
+
+def deck_word(path):
+    """`path` as one word of a LAMMPS command, whatever spaces it holds.
+
+    LAMMPS substitutes ${name} before it splits a line into words and keeps a quoted word
+    whole, but it substitutes nothing inside quotes: so the quotes go into the value, and the
+    deck writes plain `read_data ${datafile}`. Triple quotes for a name with a double quote.
+    """
+    text = str(path)
+    if '"""' in text:
+        raise ValueError(f"a file name the LAMMPS deck reads cannot hold three double quotes: {text!r}")
+    return f'"""{text}"""' if '"' in text else f'"{text}"'
 
 
 class LatticeModel(SpringNetworkModel):
