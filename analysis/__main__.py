@@ -151,7 +151,8 @@ def _calibration(args):
 
 
 def build_parser():
-    parser = argparse.ArgumentParser(prog="python -m diskimpact.analysis", description=__doc__)
+    parser = argparse.ArgumentParser(prog="python -m diskimpact.analysis", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
     commands = parser.add_subparsers(dest="command", required=True)
     for name, func in (("table", _table), ("force-series", _force_series)):
         p = commands.add_parser(name)

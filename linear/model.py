@@ -1,8 +1,9 @@
 """Model L's entry in the model registry: model A's lattice knobs, its own integrators."""
 
+import sys
+
 from ..lattice import build_disk
-from ..models import Knob
-from ..models import SceneError
+from ..models import Knob, SceneError
 from ..spring_network import LATTICE_ANGLE, RADIUS, SpringNetworkModel, network_result
 
 FORMS = ("verlet", "modes")
@@ -46,6 +47,9 @@ class LinearLatticeModel(SpringNetworkModel):
     def run(self, scene, verbose=False):
         """Run one impact; raises InstabilityError or ContactNotOverError (no COR then)."""
         disk = build_disk(scene.radius, float(scene.lattice_angle))
+        if verbose:
+            print(f"model L ({scene.form}): R = {scene.radius} d0 ({disk.n_points} points), dt = {scene.dt:g}, "
+                  f"v = {scene.impact_velocity:g} c, T = {scene.temperature:g} T0: integrating", file=sys.stderr)
         if scene.form == "modes":
             from .modal import run
 
@@ -59,6 +63,8 @@ class LinearLatticeModel(SpringNetworkModel):
             result, series, final = run(disk, scene)
             integrator = "velocity Verlet on the linearised network (sparse stiffness matrix)"
             extra = {}
+        if verbose:
+            print(f"model L: contact over after {result['steps']} steps, COR {result['cor']:.6f}", file=sys.stderr)
         settings = {"gap": result["gap"], "wall_sites": int(result["wall_sites"]), "integrator": integrator,
                     "wall": "V0 exp(-a y) on every site, shifted to zero at y = 1 d0",
                     "start_height_of_centre": result["start_height"]} | extra

@@ -21,6 +21,9 @@ def run_modal_impact(scene, verbose=False, table=None):
         "paper box" if modes.paper_truncation(scene.modes) else "lowest frequencies")
     if table is None:
         table = modes.select_modes(scene.modes, defaults.POISSON_RATIO)
+    if verbose:
+        print(f"model B: {len(table)} modes ({selection}), {scene.integrator}, dt = {scene.dt:g} R/c, "
+              f"v = {scene.impact_velocity:g} c, T = {scene.temperature:g} T0: integrating", file=sys.stderr)
     mass = hamiltonian.disk_mass()
     stop_energy = scene.gap_tolerance * 0.5 * mass * scene.impact_velocity**2
     probe = hamiltonian.build_system(table, scene.wall_decay, scene.wall_strength, 0.1)
@@ -33,7 +36,8 @@ def run_modal_impact(scene, verbose=False, table=None):
         scene, table, q0, p0, stop_energy, half_width, scene.quadrature_spacing,
         scene.integrator, margin)
     if verbose:
-        print(f"model B: {len(table)} modes, {trajectory.steps} steps, window {restarts} restarts",
+        print(f"model B: contact over after {trajectory.steps} steps (t = {trajectory.steps * scene.dt:.4g} R/c), "
+              f"COR {trajectory.final.p0 / (mass * scene.impact_velocity):.6f}, window widened {restarts} times",
               file=sys.stderr)
     return _impact_result(scene, table, selection, system, trajectory, start_height, estimate,
                           restarts, q0)

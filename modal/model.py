@@ -1,7 +1,10 @@
 """Model B's entry in the model registry: its knobs, defaults and units (light to import)."""
 
+import functools
+import math
+
 from .. import defaults
-from ..models import Knob, Model
+from ..models import Knob, Model, SceneError
 
 # integrator knob value -> the description a record keeps (integrate.STEPPERS builds each)
 INTEGRATORS = {
@@ -11,6 +14,8 @@ INTEGRATORS = {
            "wall alike; stable for omega_max dt <= 2 sqrt(2))",
 }
 MAX_MODES = 20_000   # a dense mode table beyond this is more memory than any scene needs
+# Rim quadrature entries (points x modes) one array of the wall force holds: 5e7 doubles = 400 MB.
+MAX_QUADRATURE_ENTRIES = 50_000_000
 
 
 class ModalModel(Model):
@@ -37,6 +42,23 @@ class ModalModel(Model):
     )
     size_knob = "modes"
     size_quantity = "mode_count"
+    # a R: below 10 the wall reaches the upper half of the rim, which the rim integral leaves
+    # out (exp(-a R) at phi = pi/2); 1e5 (200 times the paper's) needs ~1e4 quadrature points.
+    wall_decay_limits = (10.0, 1e5)
+
+    def validate(self, scene):
+        """The contact window needs the 2D Hertz estimate of the compression, which holds up to
+        v = 0.32 c; an explicit quadrature spacing must keep the rim arrays in memory."""
+        limit = _velocity_limit()
+        if scene.impact_velocity >= limit:
+            raise SceneError(f"impact_velocity (model B) must be below {limit:.3f} c, where the 2D Hertz "
+                             f"estimate of its contact window ends (a compression of R/2), "
+                             f"got {scene.impact_velocity!r}")
+        spacing = scene.quadrature_spacing
+        if spacing is not None and scene.modes * math.pi / spacing > MAX_QUADRATURE_ENTRIES:
+            raise SceneError(f"quadrature_spacing (model B) {spacing!r} rad with {scene.modes} modes needs "
+                             f"{scene.modes * math.pi / spacing:.3g} rim entries, more than "
+                             f"{MAX_QUADRATURE_ENTRIES:.0e}: a coarser spacing or fewer modes")
 
     def wall_strength_unit(self):
         return "Y R^2 per radian of rim"
@@ -60,6 +82,14 @@ class ModalModel(Model):
         from .impact import run_modal_impact
 
         return run_modal_impact(scene, verbose, table)
+
+
+@functools.cache
+def _velocity_limit():
+    from ..hertz import quasistatic_velocity_limit
+    from .hamiltonian import disk_mass
+
+    return quasistatic_velocity_limit(disk_mass(), defaults.POISSON_RATIO)
 
 
 MODEL = ModalModel()

@@ -17,14 +17,17 @@ import math
 from pathlib import Path
 import shlex
 import sys
+import tempfile
 
 from . import defaults, models
-from .errors import ContactNotOverError, InstabilityError
+from .errors import ContactNotOverError, InstabilityError, ModelError
 from .impact import run_impact
-from .scene import Scene, SceneError
+from .record import output_paths
+from .scene import Scene, SceneError, check_step_budget
 
 EXIT_BAD_INPUT = 2
 EXIT_RUN_FAILED = 1
+MAX_SEEDS = 10_000  # seeds one sweep runs (the paper's sweeps take 10 a state)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -46,7 +49,8 @@ def build_parser():
 
     sweep = commands.add_parser("sweep", help="run several seeds of one scene in one process")
     _add_scene_arguments(sweep)
-    sweep.add_argument("--seeds", type=_seed_list, required=True, help="e.g. 1-10 or 1,4,7")
+    sweep.add_argument("--seeds", type=_seed_list, required=True,
+                       help=f"e.g. 1-10 or 1,4,7: distinct seeds in 1 .. 2^31-1, at most {MAX_SEEDS}")
     sweep.add_argument("--out", required=True,
                        help="record path with {seed} in it, e.g. runs/v0.1_s{seed}.json")
 
@@ -105,16 +109,28 @@ def _tag(text):
 
 
 def _seed_list(text):
+    """1-10 or 1,4,7 (or both, 1-3,7) as a list of distinct seeds, at most MAX_SEEDS of them;
+    the ranges are counted before any is spelt out."""
     try:
-        seeds = []
+        ranges = []
         for part in text.split(","):
             first, _, last = part.partition("-")
-            seeds += range(int(first), int(last or first) + 1)
+            ranges.append(range(int(first), int(last or first) + 1))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"seeds must look like 1-10 or 1,4,7, got {text!r}") from None
-    if not seeds or len(set(seeds)) != len(seeds):
-        raise argparse.ArgumentTypeError(f"seeds must be distinct and non-empty, got {text!r}")
+        raise argparse.ArgumentTypeError(f"seeds must look like 1-10 or 1,4,7, got {_shown(text)}") from None
+    count = sum(len(r) for r in ranges)
+    if count > MAX_SEEDS:
+        raise argparse.ArgumentTypeError(f"a sweep runs at most {MAX_SEEDS} seeds, got {count} ({_shown(text)})")
+    seeds = [seed for r in ranges for seed in r]
+    if not seeds or len(set(seeds)) != len(seeds) or any(not r for r in ranges):
+        raise argparse.ArgumentTypeError(f"seeds must be distinct and non-empty ranges, got {_shown(text)}")
     return seeds
+
+
+def _shown(text, limit=60):
+    """repr of a command-line value, cut to one short line."""
+    shown = repr(text)
+    return shown if len(shown) <= limit else shown[:limit - 3] + "..."
 
 
 def _scene(args, seed):
@@ -127,12 +143,16 @@ def _scene(args, seed):
     if args.tolerance is None:
         if args.calibration is not None:
             raise SceneError("--calibration is read by --tolerance only")
-        return scene, None
-    from . import tolerance
+        choice = None
+    else:
+        from . import tolerance
 
-    explicit = set(knobs) | ({"dt"} if args.dt is not None else set())
-    return tolerance.apply(scene, args.tolerance, explicit, args.calibration or tolerance.DEFAULT_TABLE,
-                           warn=seed == getattr(args, "first_seed", seed))
+        explicit = set(knobs) | ({"dt"} if args.dt is not None else set())
+        scene, choice = tolerance.apply(scene, args.tolerance, explicit,
+                                        args.calibration or tolerance.DEFAULT_TABLE,
+                                        warn=seed == getattr(args, "first_seed", seed))
+    check_step_budget(scene)
+    return scene, choice
 
 
 def main(argv=None):
@@ -147,18 +167,27 @@ def main(argv=None):
             return _sweep(args)
         return _prepare(args)
     except SceneError as error:
-        print(f"diskimpact: error: {error}", file=sys.stderr)
+        print(f"diskimpact: error: {_one_line(error)}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except (InstabilityError, ContactNotOverError) as error:
-        print(f"diskimpact: run failed, no COR reported: {error}", file=sys.stderr)
+    except (InstabilityError, ContactNotOverError, ModelError) as error:
+        print(f"diskimpact: run failed, no COR reported: {_one_line(error)}", file=sys.stderr)
         return EXIT_RUN_FAILED
+    except OSError as error:  # a disk that filled up or went away while the outputs were written
+        print(f"diskimpact: run failed, nothing written: {_one_line(error)}", file=sys.stderr)
+        return EXIT_RUN_FAILED
+
+
+def _one_line(error):
+    return " ".join(str(error).split())
 
 
 def _impact(args):
     scene, choice = _scene(args, args.seed)
     out = args.out
-    if out is not None and (out.is_dir() or out.suffix != ".json"):
-        raise SceneError(f"--out must be a file path ending in .json, got {out}")
+    if out is not None:
+        if out.suffix != ".json":
+            raise SceneError(f"--out must be a file path ending in .json, got {out}")
+        _check_writable("--out", output_paths(out).values())
     record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, choice=choice)
     print(record.to_json())
     return 0
@@ -169,6 +198,8 @@ def _sweep(args):
         raise SceneError(f"--out must contain {{seed}} and end in .json, got {args.out!r}")
     args.first_seed = args.seeds[0]
     scenes = [_scene(args, seed) for seed in args.seeds]  # all validated before any run
+    _check_writable("--out", [path for seed in args.seeds
+                              for path in output_paths(Path(args.out.replace("{seed}", str(seed)))).values()])
     for number, (scene, choice) in enumerate(scenes, 1):
         out = Path(args.out.replace("{seed}", str(scene.seed)))
         record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, choice=choice)
@@ -185,10 +216,11 @@ def _prepare(args):
 
     Scene(model=MODEL.name, impact_velocity=0.1, radius=args.radius, wall_decay=args.wall_decay,
           table_points=args.table_points)  # validates the numbers
-    args.dir.mkdir(parents=True, exist_ok=True)
-    disk = build_disk(args.radius)
     data = args.dir / f"disk_R{args.radius}.data"
     table = args.dir / "wall.table"
+    _check_writable("--dir", [data, table])
+    args.dir.mkdir(parents=True, exist_ok=True)
+    disk = build_disk(args.radius)
     write_disk_data(data, disk)
     write_wall_table(table, args.wall_decay, defaults.WALL_STRENGTH_RATIO * args.wall_decay,
                      args.table_points)
@@ -197,6 +229,33 @@ def _prepare(args):
           f"-var tablefile {_deck_argument(table)} -var a {args.wall_decay!r} -var ntable {args.table_points} "
           "-var v 0.1")
     return 0
+
+
+def _check_writable(option, paths):
+    """Raise SceneError (naming the path) unless each of `paths` can be written: not a folder,
+    and a file can be made in its folder or, where that does not exist yet, in the nearest
+    folder above it that does (which the run will create the rest in). Creates nothing that
+    stays: a run that cannot write its outputs fails before it starts, not after it ran."""
+    checked = set()
+    for path in paths:
+        path = Path(path)
+        if path.is_dir():
+            raise SceneError(f"{option} {path}: a folder is in the way of the file")
+        folder = path.parent
+        while not folder.exists() and folder != folder.parent:
+            if folder.is_symlink():
+                raise SceneError(f"{option} {path}: {folder} is a broken link")
+            folder = folder.parent
+        if folder in checked:
+            continue
+        if not folder.is_dir():
+            raise SceneError(f"{option} {path}: {folder} is a file, not a folder")
+        try:
+            with tempfile.TemporaryFile(dir=folder):
+                pass
+        except OSError as error:
+            raise SceneError(f"{option} {path}: cannot write in {folder} ({error.strerror or error})") from None
+        checked.add(folder)
 
 
 def _deck_argument(path):

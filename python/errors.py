@@ -1,4 +1,4 @@
-"""Errors a run can end with. Neither ever comes with a COR."""
+"""Errors a run can end with. None ever comes with a COR."""
 
 
 class InstabilityError(RuntimeError):
@@ -7,3 +7,7 @@ class InstabilityError(RuntimeError):
 
 class ContactNotOverError(RuntimeError):
     """The disk was still touching the wall when the step budget ran out."""
+
+
+class ModelError(RuntimeError):
+    """The model's engine stopped with an error of its own (a LAMMPS error that is no instability)."""

@@ -76,26 +76,33 @@ def hertz_force(compression, sigma=POISSON_RATIO, young=1.0, radius=1.0):
     return np.array(forces, dtype=float).reshape(values.shape)
 
 
+def _hertz_work(compression, sigma, young, radius):
+    """int_0^h F dh' (energy per unit thickness) of the law: a 24-point Gauss-Legendre sum."""
+    nodes, weights = np.polynomial.legendre.leggauss(24)
+    t = 0.5 * compression * (nodes + 1.0)
+    return 0.5 * compression * sum(w * hertz_force(x, sigma, young, radius) for x, w in zip(t, weights))
+
+
 def quasistatic_compression(impact_velocity, mass, sigma=POISSON_RATIO, young=1.0, radius=1.0):
     """h (length) at which the Hertz work int_0^h F dh' equals M v^2 / 2.
 
     An estimate of the peak compression of an impact at impact_velocity (c) of a disk of
     mass M (per unit thickness); the work is a 24-point Gauss-Legendre sum. Raises
-    ValueError if the work up to h = R/2 cannot take up the energy (v > 0.32 c for
-    M = pi, Y = R = 1, sigma = 1/3).
+    ValueError if the work up to h = R/2 cannot take up the energy (v above
+    quasistatic_velocity_limit: 0.32 c for M = pi, Y = R = 1, sigma = 1/3).
     """
     energy = 0.5 * mass * impact_velocity**2
-    nodes, weights = np.polynomial.legendre.leggauss(24)
-
-    def work(h):
-        t = 0.5 * h * (nodes + 1.0)
-        return 0.5 * h * sum(w * hertz_force(x, sigma, young, radius) for x, w in zip(t, weights))
-
     upper = 0.5 * radius
-    if work(upper) < energy:
+    if _hertz_work(upper, sigma, young, radius) < energy:
         raise ValueError(f"impact_velocity {impact_velocity:g} needs a Hertz compression beyond "
                          f"R/2: too fast for the 2D Hertz estimate")
-    return brentq(lambda h: work(h) - energy, 1e-12, upper, rtol=1e-8)
+    return brentq(lambda h: _hertz_work(h, sigma, young, radius) - energy, 1e-12, upper, rtol=1e-8)
+
+
+def quasistatic_velocity_limit(mass, sigma=POISSON_RATIO, young=1.0, radius=1.0):
+    """The fastest impact (c) quasistatic_compression takes: its Hertz work up to h = R/2 is
+    M v^2 / 2."""
+    return math.sqrt(2.0 * _hertz_work(0.5 * radius, sigma, young, radius) / mass)
 
 
 def gerl_zippelius_compression(force, sigma=POISSON_RATIO, young=1.0, radius=1.0):

@@ -18,7 +18,7 @@ import tempfile
 import numpy as np
 
 from . import defaults
-from .errors import ContactNotOverError, InstabilityError
+from .errors import ContactNotOverError, InstabilityError, ModelError
 from .lammps_files import THERMAL_MARGIN, gap_for, write_disk_data, write_wall_table
 from .lattice import build_disk
 from .models import Knob
@@ -181,10 +181,10 @@ def _run_deck(scene, datafile, tablefile, prefix, log, verbose):
         x = lmp.numpy.extract_atom("x")[:, :2].copy()
         version = lmp.version()
     except Exception as error:  # the lammps module raises a bare Exception
-        message = str(error).strip()
+        message = " ".join(str(error).split())  # LAMMPS' two lines (error, where to read more) as one
         if any(marker.lower() in message.lower() for marker in INSTABILITY_MARKERS):
             raise InstabilityError(f"model A, v = {scene.impact_velocity} c: {message}") from None
-        raise RuntimeError(f"LAMMPS failed: {message}") from None
+        raise ModelError(f"model A: LAMMPS stopped: {message}") from None
     finally:
         lmp.close()
     return x[np.argsort(ids)], version

@@ -38,13 +38,18 @@ def write_wall_table(path, wall_decay, wall_strength,
     the run costs the same.
     """
     r = np.linspace(0.0, cutoff, points)
-    energy = wall_strength * np.exp(-wall_decay * r)
-    force = wall_decay * energy
+    with np.errstate(over="ignore"):
+        energy = wall_strength * np.exp(-wall_decay * r)
+        force = wall_decay * energy
+        slopes = -wall_decay * force[[0, -1]]
+    if not (np.all(np.isfinite(force)) and np.all(np.isfinite(slopes))):
+        raise ValueError(f"the wall table of a = {wall_decay:g} / d0, V0 = {wall_strength:g} does not fit "
+                         "in floating point")
     header = [
         f"# diskimpact wall potential V0 exp(-a r), V0 = {wall_strength:g}, a = {wall_decay:g} / d0",
         "",
         wall_table_keyword(wall_decay, wall_strength),
-        f"N {points} FP {-wall_decay * force[0]:.17g} {-wall_decay * force[-1]:.17g}",
+        f"N {points} FP {slopes[0]:.17g} {slopes[1]:.17g}",
         "",
     ]
     rows = [f"{n + 1} {ri:.17g} {ei:.17g} {fi:.17g}" for n, (ri, ei, fi) in enumerate(zip(r, energy, force))]

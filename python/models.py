@@ -83,6 +83,10 @@ class Model:
     size_knob           the knob that sets the resolution (radius, modes) or None
     size_quantity       what that knob measures, for summary keys ("mode_count")
     inputs              files (relative to the project root) whose edit invalidates its runs
+    wall_decay_limits   (lowest, highest) wall decay a (1/length_unit) a scene may ask for,
+                        or None for any a > 0
+
+    Every model's units have c = 1 (a length unit per time unit), as step_estimate assumes.
     """
 
     name = ""
@@ -96,6 +100,7 @@ class Model:
     size_knob = None
     size_quantity = None
     inputs = ()
+    wall_decay_limits = None
 
     def knob(self, name):
         for knob in self.knobs:
@@ -109,6 +114,21 @@ class Model:
     def run(self, scene, verbose=False):
         """Run one impact of `scene`; return an ImpactResult. No file I/O."""
         raise NotImplementedError
+
+    def step_estimate(self, scene):
+        """Time steps a run of `scene` takes at least, about (the command line refuses a scene
+        whose estimate exceeds its max_steps, see scene.check_step_budget).
+
+        The way down to where the wall's energy, eps m v^2 / 2 at the start, has risen to the
+        kinetic energy (ln(1/eps) / a), and back up, both at v; plus half the 2D Hertz contact
+        time, (pi R / 2 c) sqrt(ln(4 c / v)). The way at v and half the contact time make it an
+        underestimate: on 2205 recorded runs of models A, B and L it stays below the steps taken
+        (up to 0.95 of them, model B at v = 0.001 c). Lengths in length_unit, c = 1.
+        """
+        v = scene.impact_velocity
+        way = 2.0 * math.log(1.0 / scene.gap_tolerance) / (scene.wall_decay * v)
+        contact = 0.5 * math.pi * self.disk_radius(scene.to_dict()) * math.sqrt(math.log(4.0 / v))
+        return (way + contact) / scene.dt
 
     def param_units(self):
         """Units of the scene fields whose unit depends on the model, and of every knob."""
@@ -235,15 +255,25 @@ def all_knobs():
 
 
 def describe():
-    """The text `diskimpact models` prints: each model with its knobs, defaults and units."""
+    """The text `diskimpact models` prints: each model with its knobs, defaults, ranges and units,
+    then the limits every scene shares."""
+    from .scene import MAX_TEMPERATURE, MIN_VELOCITY, SHARED_FIELDS
+
     lines = []
     for model in all_models():
         lines.append(f"{model.name}: {model.label} - {model.description}")
         lines.append(f"    dt                 default {model.default_dt} {model.time_unit}")
-        lines.append(f"    wall_decay         default {model.default_wall_decay} / {model.length_unit}")
+        limits = model.wall_decay_limits
+        lines.append(f"    wall_decay         default {model.default_wall_decay} / {model.length_unit}"
+                     + (f", in [{limits[0]:g}, {limits[1]:g}]" if limits else ""))
         for knob in model.knobs:
             default = "model's rule" if knob.default is None else f"{knob.default}"
-            lines.append(f"    {knob.name:<18} default {default} {knob.unit}  ({knob.help})")
+            bounds = (f", in [{knob.minimum:g}, {knob.maximum:g}]"
+                      if knob.minimum is not None and knob.maximum is not None else "")
+            lines.append(f"    {knob.name:<18} default {default} {knob.unit}{bounds}  ({knob.help})")
+    lines.append(f"every model: impact velocity in [{MIN_VELOCITY:g}, 1) c, temperature in [0, {MAX_TEMPERATURE:g}] T0; "
+                 f"a scene whose run would take more than max_steps ({SHARED_FIELDS['max_steps'][0]:g}) steps "
+                 "is refused before it starts")
     return "\n".join(lines)
 
 

@@ -12,9 +12,10 @@ from types import MappingProxyType
 from . import defaults, models
 from .models import SceneError, is_number
 
-__all__ = ["Scene", "SceneError", "MIN_VELOCITY"]
+__all__ = ["Scene", "SceneError", "MIN_VELOCITY", "MAX_TEMPERATURE", "check_step_budget"]
 
 MIN_VELOCITY = 1e-6
+MAX_TEMPERATURE = 1.0  # T0 = m c^2 / k_B: thermal speeds of c tear any disk apart
 
 FLOAT_FIELDS = ("impact_velocity", "temperature", "dt", "wall_decay", "wall_strength_ratio", "gap_tolerance",
                 "energy_drift_bound")
@@ -124,13 +125,17 @@ def _validate_shared(scene):
     _require(v >= MIN_VELOCITY, f"impact_velocity must be >= {MIN_VELOCITY:g} c "
                                 f"(slower contacts are all wall), got {v!r}")
     _require(v < 1, f"impact_velocity must be below the sound speed c, got {v!r}")
-    _require(is_number(scene.temperature) and scene.temperature >= 0,
-             f"temperature must be a finite number >= 0 (units of T0), got {scene.temperature!r}")
+    _require(is_number(scene.temperature) and 0 <= scene.temperature <= MAX_TEMPERATURE,
+             f"temperature must be a number in [0, {MAX_TEMPERATURE:g}] (units of T0), got {scene.temperature!r}")
     _require(isinstance(scene.seed, int) and not isinstance(scene.seed, bool) and 0 < scene.seed < 2**31,
              f"seed must be an integer in 1 .. 2^31-1, got {scene.seed!r}")
     _require(is_number(scene.dt) and scene.dt > 0, f"dt must be a finite number > 0, got {scene.dt!r}")
     _require(is_number(scene.wall_decay) and scene.wall_decay > 0,
              f"wall_decay must be a finite number > 0, got {scene.wall_decay!r}")
+    if scene.spec.wall_decay_limits is not None:
+        low, high = scene.spec.wall_decay_limits
+        _require(low <= scene.wall_decay <= high, f"wall_decay (model {scene.model}) must be in [{low:g}, {high:g}] "
+                                                 f"/ {scene.spec.length_unit}, got {scene.wall_decay!r}")
     _require(is_number(scene.wall_strength_ratio) and scene.wall_strength_ratio > 0,
              f"wall_strength_ratio must be a finite number > 0, got {scene.wall_strength_ratio!r}")
     _require(is_number(scene.gap_tolerance) and 0 < scene.gap_tolerance < 1,
@@ -142,3 +147,17 @@ def _validate_shared(scene):
         _require(isinstance(value, int) and not isinstance(value, bool) and value >= 1,
                  f"{name} must be a positive integer, got {value!r}")
     _require(math.isfinite(scene.wall_strength), "wall_strength_ratio * wall_decay must be finite")
+
+
+def check_step_budget(scene):
+    """Raise SceneError if a run of `scene` cannot end within its step budget max_steps.
+
+    The estimate (the model's step_estimate) is a low one, so a scene it refuses would have
+    run out of steps, after all of them: the command line asks this before it starts a run.
+    """
+    estimate = scene.spec.step_estimate(scene)
+    if not estimate <= scene.max_steps:  # also a NaN or an infinite estimate
+        said = f"about {estimate:.3g}" if math.isfinite(estimate) else "more than 1e308"
+        raise SceneError(f"model {scene.model}, v = {scene.impact_velocity!r} c, dt = {scene.dt!r}: the run "
+                         f"would take {said} steps, more than its budget max_steps = {scene.max_steps}; "
+                         "a larger impact_velocity or dt needs fewer")

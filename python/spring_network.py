@@ -26,6 +26,9 @@ class SpringNetworkModel(Model):
     default_wall_decay = defaults.LATTICE_WALL_DECAY
     size_knob = "radius"
     size_quantity = "radius"
+    # The wall is cut off 1 d0 above it (the table's range): a >= 10 / d0 keeps the cut below
+    # e^-10 of it; a decay length of 1e-4 d0 (a = 1e4 / d0) is a hundred times the paper's wall.
+    wall_decay_limits = (10.0, 1e4)
 
     def wall_strength_unit(self):
         return "kappa d0^2 per mass point"

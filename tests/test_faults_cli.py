@@ -20,8 +20,10 @@ FAST_A = ["--model", "A", "--radius", "5", "--dt", "0.0064", "--velocity", "0.1"
 
 
 def _one_error_line(captured, prefix="diskimpact: error:"):
-    lines = captured.err.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith(prefix), captured.err
+    """The one line on stderr (captured: capsys' or a CompletedProcess), starting with prefix."""
+    err = captured.stderr if isinstance(captured, subprocess.CompletedProcess) else captured.err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(prefix), err
     return lines[0]
 
 
@@ -88,3 +90,273 @@ def test_deck_refuses_a_run_whose_approach_outlasts_maxsteps(tmp_path):
     assert run.returncode == 2
     assert "ERROR: the approach alone takes 2.88e+08 steps" in run.stdout and "maxsteps 20000000" in run.stdout
     assert not (tmp_path / "s.txt").exists()
+
+
+# ---- item 6: an output that cannot be written is refused before the run --------------------
+
+@pytest.fixture
+def no_runs(monkeypatch):
+    """Fail the test if the command line starts a run."""
+    def refuse(*args, **kwargs):
+        raise AssertionError("a run started although its input or output was refused")
+
+    monkeypatch.setattr("diskimpact.cli.run_impact", refuse)
+
+
+def _unwritable_outputs(tmp_path):
+    """{case: (--out, the path the message names, what it says)}"""
+    (tmp_path / "a file").write_text("not a folder")
+    (tmp_path / "taken.json").mkdir()
+    (tmp_path / "series.npz").mkdir()
+    under_file = str(tmp_path / "a file" / "a.json")
+    deep = str(tmp_path / "a file" / "x" / "y" / "a.json")
+    return {
+        "under /proc": ("/proc/diskimpact-test/a.json", "/proc/diskimpact-test/a", "cannot write in /proc"),
+        "in read-only /sys": ("/sys/diskimpact-test.json", "/sys/diskimpact-test", "cannot write in /sys"),
+        "under a file": (under_file, under_file[:-5], "is a file, not a folder"),
+        "deep under a file": (deep, deep[:-5], "is a file, not a folder"),
+        "a folder as the record": (str(tmp_path / "taken.json"), str(tmp_path / "taken.json"),
+                                   "a folder is in the way"),
+        "a folder as its series": (str(tmp_path / "series.json"), str(tmp_path / "series.npz"),
+                                   "a folder is in the way"),
+    }
+
+
+@pytest.mark.parametrize("case", ["under /proc", "in read-only /sys", "under a file", "deep under a file",
+                                  "a folder as the record", "a folder as its series"])
+def test_an_output_that_cannot_be_written_exits_2_before_the_run(case, tmp_path, no_runs, capsys):
+    out, named, message = _unwritable_outputs(tmp_path)[case]
+    before = sorted(p.name for p in tmp_path.iterdir())
+    assert main(["impact", "--model", "B", "--modes", "10", "--velocity", "0.1", "--out", out]) == 2
+    line = _one_error_line(capsys.readouterr())
+    assert message in line and named in line
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
+
+
+@pytest.mark.parametrize("case", ["under /proc", "in read-only /sys", "under a file", "deep under a file"])
+def test_a_sweep_whose_outputs_cannot_be_written_exits_2_before_any_run(case, tmp_path, no_runs, capsys):
+    out, named, message = _unwritable_outputs(tmp_path)[case]
+    before = sorted(p.name for p in tmp_path.iterdir())
+    assert main(["sweep", "--model", "B", "--modes", "10", "--velocity", "0.1", "--seeds", "1-2",
+                 "--out", out[:-len(".json")] + "_s{seed}.json"]) == 2
+    line = _one_error_line(capsys.readouterr())
+    assert message in line and f"{named}_s1.json" in line
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes in a read-only folder")
+def test_a_read_only_folder_is_refused_before_the_run(tmp_path, no_runs, capsys):
+    folder = tmp_path / "read only"
+    folder.mkdir()
+    folder.chmod(0o555)
+    try:
+        assert main(["impact", "--model", "B", "--modes", "10", "--velocity", "0.1",
+                     "--out", str(folder / "a.json")]) == 2
+        assert "cannot write in" in _one_error_line(capsys.readouterr())
+    finally:
+        folder.chmod(0o755)
+
+
+@pytest.mark.parametrize("folder", ["/proc/diskimpact-test", "/sys/diskimpact-test", "a file/disk"])
+def test_prepare_refuses_a_folder_it_cannot_write_and_creates_nothing(folder, tmp_path, capsys):
+    (tmp_path / "a file").write_text("not a folder")
+    folder = folder if folder.startswith("/") else str(tmp_path / folder)
+    assert main(["prepare", "--radius", "5", "--dir", folder]) == 2
+    assert folder in _one_error_line(capsys.readouterr())
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a file"]
+
+
+# ---- item 7: a scene that cannot end within its step budget ----------------------------------
+
+NEVER_ENDING = {
+    "model A at the smallest velocity": ["--model", "A", "--velocity", "1e-6"],
+    "model A at dt 1e-300": ["--model", "A", "--velocity", "0.1", "--dt", "1e-300"],
+    "model B at dt 1e-300": ["--model", "B", "--velocity", "0.1", "--dt", "1e-300"],
+    "model L at dt 1e-300": ["--model", "L", "--velocity", "0.1", "--dt", "1e-300"],
+    "model B, slow, at a fine step": ["--model", "B", "--velocity", "1e-5", "--dt", "1e-5"],
+    "model L, a large disk, slow": ["--model", "L", "--radius", "400", "--velocity", "2e-6"],
+}
+
+
+@pytest.mark.parametrize("args", NEVER_ENDING.values(), ids=NEVER_ENDING.keys())
+@pytest.mark.parametrize("command", ["impact", "sweep"])
+def test_a_scene_beyond_its_step_budget_exits_2_saying_estimate_and_budget(args, command, tmp_path, no_runs,
+                                                                            capsys):
+    out = ["--out", str(tmp_path / "r.json")] if command == "impact" else [
+        "--seeds", "1-3", "--out", str(tmp_path / "r{seed}.json")]
+    assert main([command, *args, *out]) == 2
+    line = _one_error_line(capsys.readouterr())
+    assert "steps, more than its budget max_steps = 20000000" in line and "would take about" in line
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_model_b_wall_decay_outside_its_limits_exits_2(tmp_path, no_runs, capsys):
+    for decay in ("1e-300", "1", "1e300"):
+        assert main(["impact", "--model", "B", "--velocity", "0.1", "--wall-decay", decay]) == 2
+        assert "wall_decay (model B) must be in [10, 100000] / R" in _one_error_line(capsys.readouterr())
+
+
+@pytest.mark.parametrize("scene", [
+    dict(model="A", impact_velocity=0.1, radius=5, dt=0.0064),
+    dict(model="A", impact_velocity=0.01, radius=5, dt=0.0064),
+    dict(model="B", impact_velocity=0.1, modes=10),
+    dict(model="B", impact_velocity=0.01, modes=10),
+    dict(model="L", impact_velocity=0.05, radius=5, dt=0.0064),
+])
+def test_the_step_estimate_stays_below_the_steps_a_run_takes(scene):
+    from diskimpact.impact import run_impact
+    from diskimpact.scene import Scene
+
+    scene = Scene(**scene)
+    steps = run_impact(scene).steps
+    assert 0.3 * steps < scene.spec.step_estimate(scene) < steps
+
+
+def test_every_workflow_scene_is_within_its_step_budget():
+    import yaml
+
+    from diskimpact.scene import check_step_budget
+    from diskimpact.sheet import build_sheet
+
+    profiles = yaml.safe_load((ROOT / "config.yaml").read_text())["profiles"]
+    for profile in profiles.values():
+        for row in build_sheet(profile).rows:
+            for seed in row.seeds or (None,):
+                check_step_budget(row.scene(seed))
+
+
+# ---- item 10: extreme values ----------------------------------------------------------------
+
+EXTREMES = {
+    "B wall decay 1e300": ["impact", "--model", "B", "--velocity", "0.1", "--wall-decay", "1e300"],
+    "B at 0.999 c": ["impact", "--model", "B", "--velocity", "0.999"],
+    "B just above its Hertz limit": ["impact", "--model", "B", "--velocity", "0.32"],
+    "A wall decay 1e300": ["impact", "--model", "A", "--velocity", "0.1", "--wall-decay", "1e300"],
+    "temperature 1e300": ["impact", "--model", "A", "--velocity", "0.1", "--temperature", "1e300"],
+    "radius 100000": ["impact", "--model", "A", "--velocity", "0.1", "--radius", "100000"],
+    "B quadrature spacing 1e-6": ["impact", "--model", "B", "--velocity", "0.1", "--quadrature-spacing", "1e-6"],
+    "B 20000 modes at spacing 1e-3": ["impact", "--model", "B", "--velocity", "0.1", "--modes", "20000",
+                                      "--quadrature-spacing", "1e-3"],
+    "two billion seeds": ["sweep", "--model", "B", "--velocity", "0.1", "--seeds", "1-2147483647",
+                          "--out", "r{seed}.json"],
+    "seeds past 2^31": ["sweep", "--model", "B", "--velocity", "0.1", "--seeds", "2147483647-2147483648",
+                        "--out", "r{seed}.json"],
+    "a backwards range": ["sweep", "--model", "B", "--velocity", "0.1", "--seeds", "1-3,9-5",
+                          "--out", "r{seed}.json"],
+    "prepare radius 100000": ["prepare", "--radius", "100000", "--dir", "big"],
+    "prepare wall decay 1e300": ["prepare", "--wall-decay", "1e300", "--dir", "inf"],
+    "prepare 1e9 table points": ["prepare", "--table-points", "1000000000", "--dir", "table"],
+}
+
+
+@pytest.mark.parametrize("argv", EXTREMES.values(), ids=EXTREMES.keys())
+def test_an_extreme_value_exits_2_with_one_line_and_writes_nothing(argv, tmp_path, monkeypatch, no_runs, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert main(argv) == 2
+    _one_error_line(capsys.readouterr())
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_model_b_velocity_limit_is_where_the_hertz_estimate_ends():
+    from diskimpact.hertz import quasistatic_compression, quasistatic_velocity_limit
+    from diskimpact.modal.hamiltonian import disk_mass
+
+    limit = quasistatic_velocity_limit(disk_mass())
+    assert 0.3 < limit < 0.33
+    assert quasistatic_compression(0.999 * limit, disk_mass()) == pytest.approx(0.5, rel=0.01)
+    with pytest.raises(ValueError):
+        quasistatic_compression(1.001 * limit, disk_mass())
+
+
+def test_a_wall_table_that_does_not_fit_in_floating_point_is_not_written(tmp_path):
+    from diskimpact.lammps_files import write_wall_table
+
+    with pytest.raises(ValueError, match="floating point"):
+        write_wall_table(tmp_path / "wall.table", 1e300, 5e299)
+    assert list(tmp_path.iterdir()) == []
+
+
+# ---- item 11: a failed run leaves nothing behind, and keeps the record it would replace ------
+
+def _snapshot(folder):
+    return {p.relative_to(folder): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_a_failed_run_leaves_the_folders_as_they_were(tmp_path):
+    runs, scratch = tmp_path / "runs", tmp_path / "scratch"
+    runs.mkdir()
+    scratch.mkdir()
+    (runs / "other.json").write_text("{}")
+    run = subprocess.run([str(CLI), "impact", "--model", "A", "--radius", "5", "--velocity", "0.1", "--dt", "0.5",
+                          "--out", str(runs / "a.json")], env=os.environ | {"TMPDIR": str(scratch)},
+                         capture_output=True, text=True)
+    assert run.returncode == 1 and run.stdout == ""
+    line = _one_error_line(run, "diskimpact: run failed, no COR reported:")
+    assert "went unstable" in line or "Bond atoms" in line
+    assert _snapshot(runs) == {Path("other.json"): b"{}"}
+    assert list(scratch.iterdir()) == []
+
+
+@pytest.mark.parametrize("model, good, failing", [
+    ("A", ["--radius", "5", "--dt", "0.0064"], ["--radius", "5", "--dt", "0.5"]),
+    ("B", ["--modes", "10"], ["--modes", "10", "--dt", "0.5"]),
+])
+def test_a_failed_rerun_keeps_the_old_record_untouched(model, good, failing, tmp_path, capsys):
+    out = tmp_path / "a.json"
+    assert main(["impact", "--model", model, "--velocity", "0.1", *good, "--out", str(out)]) == 0
+    kept = _snapshot(tmp_path)
+    capsys.readouterr()
+    assert main(["impact", "--model", model, "--velocity", "0.1", *failing, "--out", str(out)]) == 1
+    _one_error_line(capsys.readouterr(), "diskimpact: run failed, no COR reported:")
+    assert _snapshot(tmp_path) == kept
+
+
+@pytest.mark.parametrize("model, knobs", [("A", {"radius": 5}), ("B", {"modes": 10}), ("L", {"radius": 5})])
+def test_a_run_out_of_steps_writes_nothing_and_keeps_the_old_record(model, knobs, tmp_path):
+    from diskimpact.errors import ContactNotOverError
+    from diskimpact.impact import run_impact
+    from diskimpact.scene import Scene
+
+    out = tmp_path / "a.json"
+    scene = Scene(model=model, impact_velocity=0.1, **knobs)
+    run_impact(scene, out)
+    kept = _snapshot(tmp_path)
+    with pytest.raises(ContactNotOverError):
+        run_impact(scene.with_(max_steps=50), out)
+    assert _snapshot(tmp_path) == kept
+
+
+# ---- item 13: LAMMPS errors in one line, progress under --verbose, the analysis help ---------
+
+def test_a_lammps_error_that_is_no_instability_is_one_line_with_status_1(tmp_path, monkeypatch, capsys):
+    deck = tmp_path / "broken.lmp"
+    deck.write_text(DECK.read_text().replace("fix             flat all enforce2d", "fix flat all no_such_style"))
+    monkeypatch.setattr("diskimpact.lammps_driver.DECK", deck)
+    assert main(["impact", *FAST_A, "--out", str(tmp_path / "a.json")]) == 1
+    line = _one_error_line(capsys.readouterr(), "diskimpact: run failed, no COR reported: model A: LAMMPS stopped:")
+    assert "no_such_style" in line
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["broken.lmp"]
+
+
+@pytest.mark.parametrize("command", ["impact", "sweep"])
+@pytest.mark.parametrize("model, knobs", [("B", ["--modes", "10"]), ("L", ["--radius", "5", "--dt", "0.0064"])])
+def test_verbose_shows_the_progress_of_a_numpy_model(command, model, knobs, tmp_path, capsys):
+    out = ["--out", str(tmp_path / "a.json")] if command == "impact" else [
+        "--seeds", "1-2", "--out", str(tmp_path / "a{seed}.json")]
+    assert main([command, "--model", model, *knobs, "--velocity", "0.1", "--verbose", *out]) == 0
+    progress = [line for line in capsys.readouterr().err.splitlines() if line.startswith(f"model {model}:")]
+    runs = 1 if command == "impact" else 2
+    assert len(progress) == 2 * runs
+    assert "integrating" in progress[0] and "contact over after" in progress[1] and "COR" in progress[1]
+
+
+def test_quiet_runs_print_no_progress(tmp_path, capsys):
+    assert main(["impact", "--model", "B", "--modes", "10", "--velocity", "0.1"]) == 0
+    assert capsys.readouterr().err == ""
+
+
+def test_analysis_help_keeps_its_command_list_one_to_a_line():
+    run = subprocess.run([sys.executable, "-m", "diskimpact.analysis", "--help"], capture_output=True,
+                         text=True, check=True)
+    assert "\n    table OUT.csv RECORD.json...            one row per record\n" in run.stdout
+    assert "\n    figure6 RECORD.json OUT.png" in run.stdout
