@@ -2,16 +2,22 @@
 outputs that cannot be written, runs that would never finish, extreme values, leftovers of a
 failed run, the deck's own checks, progress lines and one-line LAMMPS errors."""
 
+import collections
 import json
+import math
 import os
 import subprocess
 import sys
 from pathlib import Path
 
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 import pytest
 
+from diskimpact import models
 from diskimpact.cli import main
 from diskimpact.lammps_driver import DECK
+from diskimpact.scene import SHARED_FIELDS, Scene, SceneError
 
 CLI = Path(sys.prefix) / "bin" / "diskimpact"
 LMP = Path(sys.prefix) / "bin" / "lmp"
@@ -205,7 +211,6 @@ def test_model_b_wall_decay_outside_its_limits_exits_2(tmp_path, no_runs, capsys
 ])
 def test_the_step_estimate_stays_below_the_steps_a_run_takes(scene):
     from diskimpact.impact import run_impact
-    from diskimpact.scene import Scene
 
     scene = Scene(**scene)
     steps = run_impact(scene).steps
@@ -315,7 +320,6 @@ def test_a_failed_rerun_keeps_the_old_record_untouched(model, good, failing, tmp
 def test_a_run_out_of_steps_writes_nothing_and_keeps_the_old_record(model, knobs, tmp_path):
     from diskimpact.errors import ContactNotOverError
     from diskimpact.impact import run_impact
-    from diskimpact.scene import Scene
 
     out = tmp_path / "a.json"
     scene = Scene(model=model, impact_velocity=0.1, **knobs)
@@ -360,3 +364,230 @@ def test_analysis_help_keeps_its_command_list_one_to_a_line():
                          text=True, check=True)
     assert "\n    table OUT.csv RECORD.json...            one row per record\n" in run.stdout
     assert "\n    figure6 RECORD.json OUT.png" in run.stdout
+
+
+# ---- property tests: many bad values at the scene and the command line ------------------------
+#
+# Nothing runs inside these loops: the command line's run_impact and prepare's build_disk are
+# replaced by a stub that raises WouldRun, so a value that is valid ends the example there.
+# Each property tries 200 inputs (derandomized, so the same 200 each run); `pytest -s` prints
+# the counts. Last counted, refused with exit 2 / SceneError and one line, or valid:
+#   Scene(...) with random fields and values            200: 194 refused, 6 valid
+#   Scene(...) with a number field that is no number    200: 200 refused
+#   impact/sweep with random flag values                200: 199 refused, 1 valid
+#   impact/sweep with values known to be bad            200: 200 refused
+#   sweep --seeds with random seed lists                200: 125 refused, 75 valid
+#   prepare with random radius, wall decay, table size  200: 198 refused, 2 valid
+
+PROPERTY = settings(max_examples=200, deadline=None, database=None, derandomize=True,
+                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+
+
+class WouldRun(Exception):
+    """Raised by the stub that stands in for a run: the input was valid."""
+
+
+@pytest.fixture
+def stubbed_runs(monkeypatch):
+    def would_run(*args, **kwargs):
+        raise WouldRun
+
+    monkeypatch.setattr("diskimpact.cli.run_impact", would_run)
+    monkeypatch.setattr("diskimpact.lattice.build_disk", would_run)
+
+
+ANY_VALUE = st.one_of(
+    st.none(), st.booleans(), st.text(max_size=10),
+    st.integers(min_value=-2**70, max_value=2**70),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.sampled_from([0, 1, -1, 0.5, 1e-300, 1e300, 2**31, 2**63, math.nan, math.inf, -math.inf, "", "A"]),
+    st.lists(st.integers(), max_size=2), st.dictionaries(st.text(max_size=3), st.integers(), max_size=2),
+)
+NOT_A_NUMBER = st.one_of(st.text(max_size=6), st.booleans(), st.sampled_from([math.nan, math.inf, -math.inf]),
+                         st.lists(st.floats(), max_size=2))
+MODEL_NAMES = ("A", "B", "L")
+
+
+def _fields_of(model):
+    """The scene fields and knobs of `model` besides impact_velocity."""
+    return sorted(set(SHARED_FIELDS) - {"impact_velocity"}) + [knob.name for knob in models.get(model).knobs]
+
+
+def _report(entry, outcomes):
+    print(f"{entry}: {sum(outcomes.values())} inputs tried: {dict(sorted(outcomes.items()))}")
+
+
+def _check_refusal(error):
+    message = str(error)
+    assert "\n" not in message and 0 < len(message) < 1000, message
+
+
+def test_scene_refuses_random_fields_with_one_line_scene_errors():
+    outcomes = collections.Counter()
+
+    @PROPERTY
+    @given(st.sampled_from(MODEL_NAMES), st.data())
+    def check(model, data):
+        fields = data.draw(st.dictionaries(st.sampled_from(_fields_of(model) + ["colour", "radius", "modes"]),
+                                           ANY_VALUE, min_size=1, max_size=3))
+        velocity = data.draw(st.one_of(st.just(0.1), ANY_VALUE))
+        try:
+            Scene(model=model, impact_velocity=velocity, **fields)
+        except SceneError as error:
+            _check_refusal(error)
+            outcomes["refused"] += 1
+        else:
+            outcomes["valid"] += 1
+
+    check()
+    _report("Scene(...)", outcomes)
+    assert outcomes["refused"] > 150
+
+
+def test_scene_refuses_a_number_field_that_is_no_number():
+    outcomes = collections.Counter()
+    numeric = {model: [name for name in _fields_of(model) if name not in ("model", "wall_form", "integrator",
+                                                                         "wall_sites")]
+               for model in MODEL_NAMES}
+
+    @PROPERTY
+    @given(st.sampled_from(MODEL_NAMES), st.data(), NOT_A_NUMBER)
+    def check(model, data, value):
+        name = data.draw(st.sampled_from(numeric[model]))
+        with pytest.raises(SceneError) as error:
+            Scene(model=model, impact_velocity=0.1, **{name: value})
+        _check_refusal(error.value)
+        outcomes["refused"] += 1
+
+    check()
+    _report("Scene(...) with a number field that is no number", outcomes)
+
+
+CLI_FLAGS = ["--velocity", "--temperature", "--dt", "--wall-decay", "--seed", "--radius", "--modes",
+             "--table-points", "--lattice-angle", "--quadrature-spacing", "--wall-form", "--integrator",
+             "--wall-sites", "--tolerance", "--tag", "--model"]
+FLAG_TEXT = st.one_of(
+    st.text(max_size=12),
+    st.floats(allow_nan=True, allow_infinity=True).map(repr),
+    st.integers(min_value=-10**30, max_value=10**30).map(str),
+    st.sampled_from(["nan", "inf", "-inf", "1e999", "-0", "0x10", "1_000", " 0.1", "", "None", "none", "true",
+                     "1e-320", "=", "cor=", "contact_time=-1", "--", "-1", "0", "1", "A", "B", "L", "C"]),
+)
+# values each flag must refuse, whatever the model
+BAD_FLAG_VALUES = {
+    "--velocity": ["0", "-0.1", "1", "1.5", "nan", "inf", "fast", "1e-300", "1e999", ""],
+    "--temperature": ["-1e-9", "nan", "inf", "2", "hot", "1e300"],
+    "--dt": ["0", "-1e-3", "nan", "inf", "x", "1e-300"],
+    "--wall-decay": ["0", "-1", "nan", "inf", "1e300", "1e-300", "1"],
+    "--seed": ["0", "-1", "2147483648", "1.5", "x", "1e3"],
+    "--model": ["C", "", "a", "AB", "none"],
+    "--tag": ["novalue", "=5", ""],
+}
+BAD_KNOB_VALUES = {
+    "A": {"--radius": ["2", "401", "1.5", "nan", "x", "100000"], "--table-points": ["9", "1e9", "10000001"],
+          "--wall-form": ["hard", "", "TABLE"], "--lattice-angle": ["181", "-181", "nan", "inf"],
+          "--modes": ["437"], "--wall-sites": ["rim"]},
+    "B": {"--modes": ["0", "20001", "1.5", "x"], "--integrator": ["euler", "", "RK4"],
+          "--quadrature-spacing": ["0", "1e-7", "2", "nan"], "--radius": ["20"]},
+    "L": {"--radius": ["2", "401"], "--wall-sites": ["some", ""], "--modes": ["437"]},
+}
+
+
+def _refused_cleanly(argv, folder, capsys):
+    """Run main(argv) in `folder` (the cwd); 'refused' (exit 2, one line, nothing written) or
+    'valid' (it got as far as a run)."""
+    try:
+        status = main(argv)
+    except WouldRun:
+        for path in sorted(folder.rglob("*"), reverse=True):  # a valid `prepare` made its folder
+            path.rmdir() if path.is_dir() else path.unlink()
+        capsys.readouterr()
+        return "valid"
+    captured = capsys.readouterr()
+    assert status == 2 and captured.out == "", (argv, status, captured)
+    _one_error_line(captured)
+    assert list(folder.iterdir()) == [], argv
+    return "refused"
+
+
+def test_the_command_line_refuses_random_flag_values_with_one_line(tmp_path, monkeypatch, stubbed_runs, capsys):
+    monkeypatch.chdir(tmp_path)
+    outcomes = collections.Counter()
+
+    @PROPERTY
+    @given(st.sampled_from(["impact", "sweep"]), st.sampled_from(MODEL_NAMES),
+           st.lists(st.tuples(st.sampled_from(CLI_FLAGS), FLAG_TEXT), min_size=1, max_size=3))
+    def check(command, model, flags):
+        out = ["--out", "runs/r.json"] if command == "impact" else ["--seeds", "1-2", "--out", "runs/r{seed}.json"]
+        argv = [command, "--model", model, "--velocity", "0.1", *out]
+        for flag, value in flags:
+            argv += [flag, value]
+        outcomes[f"{command} {_refused_cleanly(argv, tmp_path, capsys)}"] += 1
+
+    check()
+    _report("diskimpact impact/sweep, random flag values", outcomes)
+    assert sum(n for key, n in outcomes.items() if key.endswith("refused")) > 100
+
+
+def test_the_command_line_refuses_every_known_bad_value(tmp_path, monkeypatch, stubbed_runs, capsys):
+    monkeypatch.chdir(tmp_path)
+    outcomes = collections.Counter()
+
+    @PROPERTY
+    @given(st.sampled_from(["impact", "sweep"]), st.sampled_from(MODEL_NAMES), st.data())
+    def check(command, model, data):
+        table = BAD_FLAG_VALUES | BAD_KNOB_VALUES[model]
+        flag = data.draw(st.sampled_from(sorted(table)))
+        value = data.draw(st.sampled_from(table[flag]))
+        out = ["--out", "r.json"] if command == "impact" else ["--seeds", "1-2", "--out", "r{seed}.json"]
+        argv = [command, "--model", model, "--velocity", "0.1", *out, flag, value]
+        assert _refused_cleanly(argv, tmp_path, capsys) == "refused", argv
+        outcomes[command] += 1
+
+    check()
+    _report("diskimpact impact/sweep, known bad values (all refused)", outcomes)
+
+
+SEED_TEXT = st.one_of(
+    st.text(alphabet="0123456789-,", max_size=14), st.text(max_size=8),
+    st.tuples(st.integers(-5, 2**32), st.integers(-5, 2**32)).map(lambda r: f"{r[0]}-{r[1]}"),
+    st.lists(st.integers(-5, 2**32), min_size=1, max_size=4).map(lambda s: ",".join(map(str, s))),
+)
+
+
+def test_sweep_seed_lists_are_refused_or_bounded(tmp_path, monkeypatch, stubbed_runs, capsys):
+    monkeypatch.chdir(tmp_path)
+    outcomes = collections.Counter()
+
+    @PROPERTY
+    @given(SEED_TEXT)
+    def check(seeds):
+        argv = ["sweep", "--model", "B", "--velocity", "0.1", "--seeds", seeds, "--out", "r{seed}.json"]
+        outcomes[_refused_cleanly(argv, tmp_path, capsys)] += 1
+
+    check()
+    _report("diskimpact sweep --seeds", outcomes)
+
+
+PREPARE_VALUES = {
+    "--radius": st.one_of(FLAG_TEXT, st.integers(-10, 10**6).map(str)),
+    "--wall-decay": st.one_of(FLAG_TEXT, st.floats(min_value=-1e6, max_value=1e308).map(repr)),
+    "--table-points": st.one_of(FLAG_TEXT, st.integers(-10, 10**9).map(str)),
+}
+
+
+def test_prepare_refuses_random_values_and_creates_nothing(tmp_path, monkeypatch, stubbed_runs, capsys):
+    monkeypatch.chdir(tmp_path)
+    outcomes = collections.Counter()
+
+    @PROPERTY
+    @given(st.lists(st.sampled_from(sorted(PREPARE_VALUES)), min_size=1, max_size=3, unique=True), st.data())
+    def check(flags, data):
+        argv = ["prepare", "--dir", "disk"]
+        for flag in flags:
+            argv += [flag, data.draw(PREPARE_VALUES[flag])]
+        outcomes[_refused_cleanly(argv, tmp_path, capsys)] += 1
+
+    check()
+    _report("diskimpact prepare", outcomes)
+    assert outcomes["refused"] > 100

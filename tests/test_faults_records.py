@@ -3,8 +3,10 @@ bad one with one line naming the file.
 
 The property test throws corrupted records (field deletions, type swaps, NaN, infinities,
 huge numbers, truncated and garbled JSON) at load_record: each either raises RecordError
-naming the file in one line, or is a valid record the table reads. At 200 examples a run
-tries 200 corrupted records (-s prints how many were refused and how many were still valid).
+naming the file in one line, or is a valid record the table reads. It tries 200 corrupted
+records (derandomized: the same 200 each run; -s prints the counts). Last counted: 175
+refused (78 of 103 field edits, 49 garbled, 48 truncated), 25 edits still valid records (a
+model's own free-form settings deleted or retyped, a null commit: what a record may hold).
 """
 
 import collections
