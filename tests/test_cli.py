@@ -26,6 +26,7 @@ BAD_INPUTS = {
     "infinite temperature": ["--model", "B", "--velocity", "0.1", "--temperature", "inf"],
     "infinite wall decay": ["--model", "A", "--velocity", "0.1", "--wall-decay", "inf"],
     "vanishing velocity": ["--model", "A", "--velocity", "1e-300"],
+    "another model's knob": ["--model", "B", "--velocity", "0.1", "--radius", "40"],
 }
 
 
