@@ -48,8 +48,9 @@ class LinearLatticeModel(SpringNetworkModel):
         """Run one impact; raises InstabilityError or ContactNotOverError (no COR then)."""
         disk = build_disk(scene.radius, float(scene.lattice_angle))
         if verbose:
-            print(f"model L ({scene.form}): R = {scene.radius} d0 ({disk.n_points} points), dt = {scene.dt:g}, "
-                  f"v = {scene.impact_velocity:g} c, T = {scene.temperature:g} T0: integrating", file=sys.stderr)
+            print(f"model L: R = {scene.radius} d0 ({disk.n_points} points), dt = {scene.dt:g}, "
+                  f"v = {scene.impact_velocity:g} c, T = {scene.temperature:g} T0: integrating ({scene.form})",
+                  file=sys.stderr)
         if scene.form == "modes":
             from .modal import run
 

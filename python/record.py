@@ -419,7 +419,11 @@ def record_problems(data):
         problems.append(f"commit must be a string or null, got {_shown(data['commit'])}")
     problems += _mapping_problems("versions", data["versions"], str, "a string")
     problems += _mapping_problems("tags", data["tags"], JSON_SCALARS, "a JSON scalar")
-    if data["param_units"] != param_units(spec):
+    units_now = param_units(spec)
+    # a record made before a knob existed has neither the knob nor its unit: it ran the default
+    if not (isinstance(data["param_units"], dict)
+            and all(units_now.get(name) == unit for name, unit in data["param_units"].items())
+            and all(name in data["param_units"] for name in data["params"] if name in units_now)):
         problems.append(f"param_units must be model {spec.name}'s units of its params")
     absent = [name for name in VERSIONED if name not in data["versions"]]
     if absent:
@@ -467,7 +471,9 @@ def _scene_problems(data, spec):
     except (models.SceneError, TypeError) as error:
         return [f"params are not a valid scene: {_cut(str(error), 200)}"]
     problems = []
-    if scene.to_dict() != params:
+    rebuilt = scene.to_dict()
+    newer = {knob.name for knob in spec.knobs} - set(params)   # knobs newer than the record: their defaults
+    if {k: v for k, v in rebuilt.items() if k not in newer} != params:
         problems.append("params are not those of the scene they build (a field changed type)")
     if not math.isclose(_number_or_nan(data["derived"].get("wall_strength")), scene.wall_strength,
                         rel_tol=1e-12):

@@ -235,3 +235,19 @@ def test_corrupted_records_are_refused_naming_the_file_or_read_whole(good_data, 
     print(f"load_record: {sum(tried.values())} corrupted records tried: {dict(sorted(tried.items()))}")
     assert sum(tried.values()) == PROPERTY.max_examples
     assert sum(n for outcome, n in tried.items() if outcome.endswith("refused")) > PROPERTY.max_examples // 2
+
+
+def test_a_record_made_before_a_knob_existed_is_read_with_the_knob_at_its_default(tmp_path):
+    """Model L's knobs form and window came after its first records: those ran the defaults."""
+    path = tmp_path / "old.json"
+    run_impact(Scene("L", 0.1, radius=4, dt=6.4e-3), out=path)
+    data = json.loads(path.read_text())
+    for knob in ("form", "window"):
+        del data["params"][knob], data["param_units"][knob]
+    _write(path, data)
+    record = load_record(path)
+    assert record.cor == data["cor"] and "form" not in record.params
+    data["param_units"]["radius"] = "m"                     # a unit that is not the model's is still refused
+    _write(path, data)
+    with pytest.raises(RecordError, match="param_units"):
+        load_record(path)
