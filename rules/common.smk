@@ -5,11 +5,12 @@ import sys
 
 from diskimpact import models
 from diskimpact.sheet import build_sheet
+from diskimpact.workflow_config import check_folder, results_folder
 
 if config["profile"] not in config["profiles"]:
     raise ValueError(f"config: profile {config['profile']!r} is not one of {sorted(config['profiles'])}")
 PROFILE = config["profiles"][config["profile"]]
-OUT = config.get("results") or PROFILE["results"]
+OUT = results_folder(config, config["profile"])
 
 # Every job calls the package through the Python that runs Snakemake, so nothing depends on PATH.
 PYTHON = shlex.quote(sys.executable)
@@ -20,7 +21,7 @@ shell.prefix("export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1;
 
 # The table --tolerance chooses from (rules/calibration.smk makes it).
 CALIBRATION = config.get("calibration")
-CALIBRATION_TABLE = CALIBRATION["table"] if CALIBRATION else None
+CALIBRATION_TABLE = check_folder(CALIBRATION["table"], "calibration.table") if CALIBRATION else None
 
 # One row per impact or per sample group, every scene checked against the model registry.
 SHEET = build_sheet(PROFILE, CALIBRATION_TABLE)

@@ -18,7 +18,7 @@ properties:
     additionalProperties: false
     properties:
       fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
-      seed: {type: integer, minimum: 0}
+      seed: {type: integer, minimum: 0, maximum: 2147483647}
       parts: {type: integer, minimum: 1, maximum: 64}
   profiles:
     type: object
@@ -28,9 +28,26 @@ properties:
 
 $defs:
   velocity:
+    description: v/c; the lower bound is diskimpact.scene.MIN_VELOCITY (slower contacts are all wall)
+    type: number
+    minimum: 1.0e-6
+    exclusiveMaximum: 1
+  seed:
+    description: a seed of the initial internal motion (LAMMPS takes 1 .. 2^31 - 1)
+    type: integer
+    minimum: 1
+    maximum: 2147483647
+  dt:
+    description: >
+      a time step in the model's time unit; 1 is far past any step the calibration found
+      stable (its ladders stop at 0.08 sqrt(m/kappa) for the lattices, 0.04 R/c for model B)
     type: number
     exclusiveMinimum: 0
-    exclusiveMaximum: 1
+    maximum: 1
+  temperature:
+    description: T/T0
+    type: number
+    minimum: 0
   velocities:
     type: array
     minItems: 1
@@ -54,6 +71,9 @@ $defs:
       thermal:
         type: object
         description: settings of the T > 0 samples only (temperature_sweep)
+        properties:
+          dt: {$ref: "#/$defs/dt"}
+          tolerance: {$ref: "#/$defs/tolerance"}
       temperatures:
         type: array
         description: this entry's temperatures instead of the sweep's (temperature_sweep)
@@ -61,6 +81,10 @@ $defs:
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
       tolerance: {$ref: "#/$defs/tolerance"}
+      velocity: {$ref: "#/$defs/velocity"}
+      seed: {anyOf: [{$ref: "#/$defs/seed"}, {type: array, minItems: 1, uniqueItems: true, items: {$ref: "#/$defs/seed"}}]}
+      dt: {anyOf: [{$ref: "#/$defs/dt"}, {type: array, minItems: 1, uniqueItems: true, items: {$ref: "#/$defs/dt"}}]}
+      temperature: {$ref: "#/$defs/temperature"}
     additionalProperties:
       anyOf:
         - {type: [number, string]}

@@ -1,0 +1,173 @@
+"""Faults of the workflow (issue 11): a hostile or broken config stops before anything runs,
+with its key named; every shell argument is quoted."""
+
+import ast
+import copy
+from pathlib import Path
+import re
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from diskimpact import workflow_config
+from diskimpact.scene import MIN_VELOCITY, SceneError
+from diskimpact.sheet import build_sheet
+from diskimpact.workflow_config import ConfigError
+
+ROOT = Path(__file__).resolve().parents[1]
+SCHEMA = workflow_config.load_schema(ROOT / "schemas" / "config.schema.yaml")
+SNAKEMAKE = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(ROOT)]
+
+
+def snakemake(*args):
+    return subprocess.run([*SNAKEMAKE, *args], capture_output=True, text=True, cwd=ROOT)
+
+
+@pytest.fixture(scope="module")
+def config():
+    return yaml.safe_load((ROOT / "config.yaml").read_text())
+
+
+def check_like_the_workflow(config):
+    """What the Snakefile does with a config before it builds a path or a job."""
+    workflow_config.validate(config, SCHEMA)
+    workflow_config.results_folder(config, config["profile"])
+    build_sheet(config["profiles"][config["profile"]])
+
+
+def set_key(config, path, value):
+    """A copy of `config` with the value at `path` (keys and list indices) replaced."""
+    changed = copy.deepcopy(config)
+    target = changed
+    for key in path[:-1]:
+        target = target[key]
+    target[path[-1]] = value
+    return changed
+
+
+QUICK = ("profiles", "quick")
+# Values that passed the schema and failed later (a TypeError, a missing input, a job that
+# could never run), each with the key the message must name.
+LATE_FAILURES = [
+    (QUICK + ("cor_vs_velocity", "velocities", 0), float("nan"), r"cor_vs_velocity\.velocities\[0\]"),
+    (QUICK + ("temperature_sweep", "temperatures", 1), float("inf"), r"temperatures\[1\]"),
+    (QUICK + ("cor_vs_velocity", "tolerance"), float("nan"), r"cor_vs_velocity\.tolerance"),
+    (QUICK + ("static_contact", "models", 0, "radius"), [10.0], r"models\[0\]\.radius\[0\].*integer"),
+    (QUICK + ("temperature_sweep", "samples"), 3.0, r"temperature_sweep\.samples.*integer"),
+    (QUICK + ("cor_vs_velocity", "velocities"), [MIN_VELOCITY / 10, 0.1], r"velocities\[0\]"),
+    (QUICK + ("temperature_sweep", "low_velocities"), [MIN_VELOCITY / 10], r"low_velocities\[0\]"),
+    (QUICK + ("temperature_sweep", "deformed_example", "seed"), 2**31, r"deformed_example\.seed"),
+    (QUICK + ("cor_vs_velocity", "models", 0, "seed"), 2**31, r"models\[0\]\.seed"),
+    (QUICK + ("cor_vs_velocity", "models", 0, "dt"), 1e6, r"models\[0\]\.dt"),
+    (QUICK + ("temperature_sweep", "models", 0, "thermal", "dt"), 1e6, r"thermal\.dt"),
+    (QUICK + ("static_contact", "loads"), [1e-4, float("nan"), 3], r"loads\[1\]"),
+    (QUICK + ("static_contact", "loads"), [1e-4, 1e-2, 3.0], r"loads\[2\].*integer"),
+    (("verification", "parts"), 2.0, r"verification\.parts.*integer"),
+    (("calibration", "bases", 0, "thermal", "samples"), 3.0, r"bases\[0\]\.thermal\.samples"),
+    (("results",), "", r"results: is empty"),
+    (QUICK + ("results",), " ", r"profiles\.quick\.results.*white space"),
+    (QUICK + ("cor_vs_velocity", "velocities"), [0.1, 0.10000000000000003], "share the path"),
+    (QUICK + ("cor_vs_velocity", "models", 0, "radius"), 6.0, r"radius \(model A\) must be an integer"),
+]
+
+
+@pytest.mark.parametrize("path, value, message", LATE_FAILURES, ids=lambda x: None)
+def test_a_value_that_failed_late_is_refused_naming_its_key(config, path, value, message):
+    with pytest.raises((ConfigError, SceneError), match=message):
+        check_like_the_workflow(set_key(config, path, value))
+
+
+def test_the_quick_and_paper_profiles_pass(config):
+    check_like_the_workflow(config)
+    check_like_the_workflow(set_key(config, ("profile",), "paper"))
+
+
+def test_the_schema_velocity_floor_is_the_scenes():
+    assert SCHEMA["$defs"]["velocity"]["minimum"] == MIN_VELOCITY
+
+
+@pytest.mark.parametrize("path, value, key", [
+    (QUICK + ("temperature_sweep", "samples"), 3.0, "temperature_sweep.samples"),   # was a TypeError
+    (QUICK + ("static_contact", "models", 0, "radius"), [10.0], "radius[0]"),       # was a MissingInputException
+    (QUICK + ("temperature_sweep", "models", 0, "thermal", "dt"), 1e6, "thermal.dt"),  # was a clean dry run
+])
+def test_snakemake_stops_on_a_bad_value_before_anything_runs(config, tmp_path, path, value, key):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(set_key(config, path, value)))
+    result = snakemake("-n", "--configfile", str(bad), "--config", f"results={tmp_path / 'out'}")
+    output = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert "ConfigError" in output and key in output
+    assert not (tmp_path / "out").exists()
+
+
+HOSTILE_RESULTS = ["out;touch hacked;z", "out$(touch hacked)", "out`touch hacked`", "out'x", 'out"x', "a{b}c",
+                   "out\nx", "out\0x", "out|tee hacked", "out&&touch hacked", "-rf", "~/out", " out", "out ", "", "/"]
+
+
+@pytest.mark.parametrize("value", HOSTILE_RESULTS, ids=repr)
+def test_a_results_folder_a_shell_or_snakemake_could_misread_is_refused(config, value):
+    with pytest.raises(ConfigError, match="^config: results: "):
+        check_like_the_workflow(set_key(config, ("results",), value))
+
+
+@pytest.mark.parametrize("value", ["out folder", "résultats/run 1", "./-x", "a+b=c,d:e@f%g#h~i", "/tmp/x.y_z-1"])
+def test_a_plain_results_folder_is_taken_as_it_is(config, value):
+    assert workflow_config.results_folder(set_key(config, ("results",), value), "quick") == value
+
+
+@pytest.mark.parametrize("value", ["{tmp}/out;touch hacked;z", "{tmp}/a{{b}}c", "-{tmp}"])
+def test_snakemake_refuses_a_hostile_results_folder_before_anything_runs(tmp_path, value):
+    results = value.format(tmp=tmp_path)
+    target = f"{results}/tables/theory_contact_time.csv"   # the cheapest job
+    result = snakemake("-j1", "--config", f"results={results}", "--", target)
+    output = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert "ConfigError" in output and "config: results:" in output
+    assert not (ROOT / "hacked").exists() and list(tmp_path.iterdir()) == []
+
+
+# The placeholders a rule's shell may use unquoted, and why each is safe.
+SAFE_UNQUOTED = {
+    "PYTHON": "shlex.quote(sys.executable) in rules/common.smk",
+    "DISKIMPACT": "{PYTHON} -m diskimpact.cli",
+    "ANALYSIS": "{PYTHON} -m diskimpact.analysis",
+    "params.args": "Row.cli_args, shlex.join (tests/test_sheet.py parses it back)",
+    "params.velocities": "numbers the strict schema checked",
+    "params.high": "numbers the strict schema checked",
+    "params.low": "numbers the strict schema checked",
+    "params.loads": "repr of numbers the strict schema checked",
+    "params.fraction": "a number the strict schema checked",
+    "params.seed": "an integer the strict schema checked",
+    "params.parts": "an integer the strict schema checked",
+    "wildcards.model": "constrained to A|L",
+    "wildcards.radius": "constrained to digits",
+    "wildcards.part": "constrained to digits",
+}
+
+
+def shell_commands():
+    """(rule file, command) of every shell: in rules/*.smk, its string pieces joined."""
+    for path in sorted((ROOT / "rules").glob("*.smk")):
+        lines = path.read_text().splitlines()
+        for number, line in enumerate(lines):
+            if line.strip() == "shell:":
+                pieces = []
+                for following in lines[number + 1:]:
+                    if not re.match(r'\s+[rf]?"', following):
+                        break
+                    pieces.append(ast.literal_eval(following.strip()))
+                assert pieces, f"{path.name}:{number + 1}: a shell: that is not a plain string"
+                yield path.name, "".join(pieces)
+
+
+def test_every_shell_argument_is_quoted_or_known_safe():
+    commands = list(shell_commands())
+    assert len(commands) >= 20
+    for name, command in commands:
+        for field in re.findall(r"(?<!\{)\{([^{}]+)\}(?!\})", command):
+            if field.endswith(":q"):
+                continue
+            assert field in SAFE_UNQUOTED, f"{name}: {{{field}}} in {command!r} is not quoted"
