@@ -33,3 +33,7 @@ rule all:
         FIGURES,
         f"{OUT}/tables/summary.json",
         f"{OUT}/tables/critical_velocity.json",
+        # Every run the tables read, asked for by name: Snakemake remakes a deleted intermediate
+        # file only when a job after it reruns anyway (snakemake/snakemake#1978).
+        RUN_FILES,
+        STATIC_RUNS,

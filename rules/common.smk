@@ -4,6 +4,7 @@ import shlex
 import sys
 
 from diskimpact import models
+from diskimpact.invalid_records import marks
 from diskimpact.sheet import build_sheet
 from diskimpact.workflow_config import check_folder, results_folder
 
@@ -60,12 +61,13 @@ def study_records(study, **tags):
 def model_inputs(wildcards):
     """Files whose edit reruns a row's impacts (model A: its deck), and for a row whose settings
     --tolerance chooses, the calibration table (ancient: a recalibration changes what a rerun
-    would choose, but does not by itself invalidate the records made before; delete them to redo)."""
+    would choose, but does not by itself invalidate the records made before; delete them to redo);
+    and the mark of each record of the row that does not load (diskimpact.invalid_records)."""
     row = SHEET.get(wildcards.study, wildcards.name)
     inputs = list(models.get(row.model).inputs)
     if row.tolerance is not None:
         inputs.append(ancient(CALIBRATION_TABLE))
-    return inputs
+    return inputs + marks(records([row]))
 
 
 def run_args(wildcards):
@@ -78,6 +80,11 @@ COR = PROFILE["cor_vs_velocity"]
 SWEEP = PROFILE["temperature_sweep"]
 # The curves whose difference the figure-1 summary reports: the first entry minus the last.
 COMPARED = list(SHEET.compared_curves("cor_vs_velocity"))
+
+# Every record of the sheet, and the series and final configurations a table or figure reads
+# (rule all asks for each: see there).
+RUN_FILES = records(SHEET.rows) + beside(study_records("force_vs_compression"), "series") + \
+    beside(study_records("deformed_example"), "series") + beside(study_records("deformed_example"), "final")
 
 FIGURE_NAMES = ["fig1_cor_vs_velocity", "fig2_force_vs_compression", "fig3_contact_time",
                 "fig4_cor_vs_scaled_velocity", "fig5_critical_velocity", "fig6_deformed_disk",

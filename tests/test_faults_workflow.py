@@ -1,8 +1,9 @@
 """Faults of the workflow (issue 11): a hostile or broken config stops before anything runs,
-with its key named; every shell argument is quoted."""
+with its key named; every shell argument is quoted; a broken record is rebuilt, not read."""
 
 import ast
 import copy
+import os
 from pathlib import Path
 import re
 import subprocess
@@ -12,6 +13,8 @@ import pytest
 import yaml
 
 from diskimpact import workflow_config
+from diskimpact.invalid_records import MARKS, mark_path
+from diskimpact.record import load_record
 from diskimpact.scene import MIN_VELOCITY, SceneError
 from diskimpact.sheet import build_sheet
 from diskimpact.workflow_config import ConfigError
@@ -171,3 +174,29 @@ def test_every_shell_argument_is_quoted_or_known_safe():
             if field.endswith(":q"):
                 continue
             assert field in SAFE_UNQUOTED, f"{name}: {{{field}}} in {command!r} is not quoted"
+
+
+@pytest.fixture(scope="module")
+def contact_times(tmp_path_factory):
+    """The quick profile's contact-time table (nine small model A runs) in a folder of its own."""
+    out = tmp_path_factory.mktemp("contact times")
+    target = f"{out}/tables/contact_time.csv"
+    result = snakemake("-j2", "--config", "profile=quick", f"results={out}", "--", target)
+    assert result.returncode == 0, result.stdout + result.stderr
+    return out, target
+
+
+def test_an_unreadable_record_is_rebuilt_once_and_then_stands(contact_times):
+    out, target = contact_times
+    record = sorted((out / "runs" / "contact_time").glob("*.json"))[0]
+    table = Path(target)
+    before = table.stat().st_mtime_ns
+    record.write_text("{not json")
+    os.utime(record, ns=(0, 0))   # older than everything: only the broken content can make it rerun
+    result = snakemake("-j2", "--config", "profile=quick", f"results={out}", "--", target)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert load_record(record).cor > 0
+    assert table.stat().st_mtime_ns > before
+    assert mark_path(record, ROOT / MARKS).exists()   # it stays an input of the job, older than the record
+    again = snakemake("-n", "--config", "profile=quick", f"results={out}", "--", target)
+    assert "Nothing to be done" in again.stdout + again.stderr

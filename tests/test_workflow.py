@@ -3,11 +3,14 @@
 import csv
 from pathlib import Path
 import re
+import shutil
 import subprocess
 import sys
 
 import pytest
 import yaml
+
+from diskimpact.invalid_records import MARKS, mark_path
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"),
@@ -135,6 +138,39 @@ def test_changing_one_velocity_reruns_only_its_jobs(quick_results, tmp_path):
     assert counts["impact"] == len(quick["cor_vs_velocity"]["models"])
     for untouched in ("contact_time_table", "force_series_table", "figure_force_vs_compression"):
         assert untouched not in counts
+
+
+@pytest.mark.parametrize("pattern, reruns", [
+    ("runs/temperature_sweep/*/s3.json", {"samples", "sweep_table", "critical_velocity", "figure_cor_vs_scaled_velocity"}),
+    ("runs/deformed_example/*.npz", {"impact", "figure_deformed_disk"}),
+    ("static/L_R20.csv", {"static_contact_run", "static_contact_table", "figure_force_vs_compression"}),
+])
+def test_a_deleted_run_is_rebuilt_with_what_reads_it(quick_results, tmp_path, pattern, reruns):
+    deleted = next(quick_results.glob(pattern))
+    shutil.move(deleted, tmp_path / deleted.name)   # and back, with its time, below
+    try:
+        counts = job_counts(snakemake("-n", "--config", "profile=quick", f"results={quick_results}").stdout)
+    finally:
+        shutil.move(tmp_path / deleted.name, deleted)
+    assert reruns <= set(counts), counts
+    runs = {"impact", "samples", "static_contact_run"}
+    assert sum(counts.get(rule, 0) for rule in runs) == 1, counts
+
+
+def test_an_unreadable_record_is_rebuilt_not_read(quick_results, tmp_path):
+    record = next((quick_results / "runs" / "contact_time").glob("*.json"))
+    saved = tmp_path / record.name
+    shutil.copy2(record, saved)
+    record.write_text('{"schema": "diskimpact.impact/2", "cor": ')
+    shutil.copystat(saved, record)   # the same time as before: only its content is broken
+    try:
+        counts = job_counts(snakemake("-n", "--config", "profile=quick", f"results={quick_results}").stdout)
+        reason = mark_path(record, ROOT / MARKS).read_text()
+    finally:
+        shutil.copy2(saved, record)
+        mark_path(record, ROOT / MARKS).unlink(missing_ok=True)   # made by the dry run, which ran nothing
+    assert counts.get("impact") == 1 and "contact_time_table" in counts, counts
+    assert str(record) in reason
 
 
 def test_up_to_date_results_rerun_nothing(quick_results):
