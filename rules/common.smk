@@ -4,6 +4,7 @@ import shlex
 import sys
 
 from diskimpact import models
+from diskimpact.checkout import settle
 from diskimpact.invalid_records import marks
 from diskimpact.sheet import build_sheet
 from diskimpact.workflow_config import check_folder, results_folder
@@ -76,6 +77,9 @@ def run_args(wildcards):
 
 
 STATIC_DECK = Path("lammps_inputs/static_A.lmp")
+# A clean checkout's committed results get one file time, so that the order git wrote them in
+# does not make a committed output look stale (diskimpact.checkout).
+settle([OUT], runs=f"{OUT}/runs")
 COR = PROFILE["cor_vs_velocity"]
 SWEEP = PROFILE["temperature_sweep"]
 # The curves whose difference the figure-1 summary reports: the first entry minus the last.
