@@ -1,14 +1,17 @@
 """Faults of the workflow (issue 11): a hostile or broken config stops before anything runs,
 with its key named; every shell argument is quoted; a broken record is rebuilt, not read; a
-fresh clone reruns nothing it has and changes no committed file."""
+fresh clone reruns nothing it has and changes no committed file; `make reproduce` picks up a
+killed run."""
 
 import ast
 import copy
 import os
 from pathlib import Path
 import re
+import signal
 import subprocess
 import sys
+import time
 
 import pytest
 import yaml
@@ -19,6 +22,7 @@ from diskimpact.invalid_records import MARKS, mark_path
 from diskimpact.record import load_record
 from diskimpact.scene import MIN_VELOCITY, SceneError
 from diskimpact.sheet import build_sheet
+from diskimpact.stale_lock import is_stale, locked, runs_in
 from diskimpact.workflow_config import ConfigError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -296,4 +300,51 @@ def test_a_fresh_clone_reruns_nothing_committed_and_changes_no_committed_file(tm
     changed = [line for line in git("status", "--porcelain", "--untracked-files=all", cwd=clone).splitlines()
                if not line.startswith("?? results/quick/")]
     assert changed == [], changed
+
+
+# After a kill: `make reproduce` clears a stale lock (diskimpact.stale_lock) and reruns what was cut off.
+
+def test_a_lock_is_stale_only_when_no_snakemake_works_in_the_directory(tmp_path):
+    assert not is_stale(tmp_path)                       # no lock at all
+    (tmp_path / ".snakemake" / "locks").mkdir(parents=True)
+    (tmp_path / ".snakemake" / "locks" / "0.output.lock").write_text("")
+    running = subprocess.Popen(["bash", "-c", "exec -a snakemake sleep 60"], cwd=tmp_path)
+    try:
+        for _ in range(100):   # until exec has renamed it
+            if running.pid in (runs_in(tmp_path) or []):
+                break
+            time.sleep(0.05)
+        assert running.pid in runs_in(tmp_path)
+        assert not is_stale(tmp_path)
+        assert runs_in(tmp_path.parent) == [] or running.pid not in runs_in(tmp_path.parent)
+    finally:
+        running.kill()
+        running.wait()
+    assert is_stale(tmp_path)
+
+
+def test_make_reproduce_resumes_a_killed_run(tmp_path):
+    out = tmp_path / "killed"
+    target = f"{out}/tables/contact_time.csv"
+    bin_folder = Path(sys.executable).parent
+    # what `make reproduce` runs, killed (with its jobs) once the first record is written
+    command = [str(bin_folder / "snakemake"), "--profile", "profiles/local", "-j2", target,
+               "--config", "profile=quick", f"results={out}"]
+    run = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                           start_new_session=True)
+    deadline = time.monotonic() + 300
+    while run.poll() is None and time.monotonic() < deadline and not list(out.glob("runs/*/*.json")):
+        time.sleep(0.1)
+    os.killpg(run.pid, signal.SIGKILL)
+    run.wait()
+    assert locked(ROOT) and not Path(target).exists()
+    resumed = subprocess.run(["make", "-C", str(ROOT), "-o", "env", f"BIN={bin_folder}", "reproduce", "PROFILE=quick",
+                              f"RESULTS={out}", f"TARGETS={target}"], capture_output=True, text=True)
+    assert resumed.returncode == 0, resumed.stdout[-3000:] + resumed.stderr[-3000:]
+    records = sorted((out / "runs" / "contact_time").glob("*.json"))
+    assert len(records) == 9 and all(load_record(record).cor > 0 for record in records)
+    with open(target) as table:
+        assert len(table.readlines()) == 1 + len(records)
+    again = snakemake("-n", "--config", "profile=quick", f"results={out}", "--", target)
+    assert "Nothing to be done" in again.stdout + again.stderr
 
