@@ -11,6 +11,8 @@ PROFILE ?= quick
 JOBS   ?= 2
 RESULTS ?=
 TARGETS ?=
+# the cluster path's executor plugin (pyproject.toml), so that its test runs too; EXTRAS= for none
+EXTRAS ?= slurm
 SNAKEMAKE = $(BIN)/snakemake --profile profiles/local -j$(JOBS) $(TARGETS) \
 	--config profile=$(PROFILE) $(if $(RESULTS),"results=$(RESULTS)")
 
@@ -19,7 +21,7 @@ SNAKEMAKE = $(BIN)/snakemake --profile profiles/local -j$(JOBS) $(TARGETS) \
 $(BIN)/diskimpact: pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e .
+	$(BIN)/python -m pip install --quiet -e "$(if $(EXTRAS),.[$(EXTRAS)],.)"
 	touch $@
 
 env: $(BIN)/diskimpact

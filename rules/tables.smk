@@ -120,6 +120,9 @@ rule static_contact_run:
     params:
         loads=" ".join(repr(x) for x in STATIC["loads"]),
     threads: 1
+    resources:  # model L, R = 80: 275 MB, 17-33 s a load; R = 160 (the paper's largest) extrapolates to ~0.9 GB, ~80 s
+        runtime=60,
+        mem_mb=4000,
     shell:
         "{PYTHON} -m diskimpact.static_contact --model {wildcards.model} --radius {wildcards.radius} "
         "--loads {params.loads} --out {output.csv:q} 2> {log:q}"

@@ -348,3 +348,54 @@ def test_make_reproduce_resumes_a_killed_run(tmp_path):
     again = snakemake("-n", "--config", "profile=quick", f"results={out}", "--", target)
     assert "Nothing to be done" in again.stdout + again.stderr
 
+
+# The cluster path: the slurm profile plans every rule with a runtime and a memory, and the
+# deck runs under MPI unchanged.
+
+def planned_resources(dry_run_output):
+    """[(rule, resources line)] of every job a dry run lists."""
+    jobs = []
+    for line in dry_run_output.splitlines():
+        rule = re.match(r"(?:local)?rule (\w+):$", line)
+        if rule:
+            jobs.append([rule.group(1), ""])
+        elif jobs and line.strip().startswith("resources:"):
+            jobs[-1][1] = line.strip()
+    return jobs
+
+
+def test_the_slurm_profile_plans_every_rule_with_a_runtime_and_a_memory(tmp_path):
+    pytest.importorskip("snakemake_executor_plugin_slurm", reason="pip install -e .[slurm]")
+    result = snakemake("--profile", str(ROOT / "profiles" / "slurm"), "-n", "--forceall", "all", "calibrate", "verify",
+                       "--config", "profile=quick", f"results={tmp_path}")
+    output = result.stdout + result.stderr
+    assert result.returncode == 0, output[-3000:]
+    jobs = planned_resources(result.stdout)
+    rules = snakemake("--list-rules").stdout.split()
+    assert {rule for rule, _ in jobs} == set(rules)
+    missing = sorted({rule for rule, resources in jobs if not ("runtime=" in resources and "mem_mb=" in resources)})
+    assert missing == []
+
+
+@pytest.mark.parametrize("temperature", ["0", "0.01"])
+def test_the_deck_under_mpi_gives_the_serial_cor(tmp_path, temperature):
+    from diskimpact.lammps_driver import DECK
+
+    bin_folder = Path(sys.executable).parent
+    subprocess.run([str(bin_folder / "diskimpact"), "prepare", "--radius", "6", "--dir", str(tmp_path)],
+                   check=True, capture_output=True)
+    deck = [str(bin_folder / "lmp"), "-in", str(DECK), "-log", "none", "-var", "datafile", str(tmp_path / "disk_R6.data"),
+            "-var", "tablefile", str(tmp_path / "wall.table"), "-var", "dt", "0.0064", "-var", "v", "0.1",
+            "-var", "T", temperature, "-var", "seed", "7"]
+    results = {}
+    for name, command in (("serial", deck), ("mpi", [str(bin_folder / "mpirun"), "-np", "2", *deck])):
+        folder = tmp_path / name
+        folder.mkdir()
+        output = subprocess.run(command, cwd=folder, capture_output=True, text=True, check=True, timeout=300).stdout
+        line = next(line for line in output.splitlines() if line.startswith("DISKIMPACT cor"))
+        words = line.split()
+        results[name] = (float(words[2]), int(words[words.index("steps") + 1]))
+        if name == "mpi":
+            assert "2 by 1 by 1 MPI processor grid" in output
+    assert results["mpi"][1] == results["serial"][1]
+    assert results["mpi"][0] == pytest.approx(results["serial"][0], abs=1e-8)
