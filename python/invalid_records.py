@@ -19,7 +19,7 @@ import os
 from pathlib import Path
 import time
 
-from .record import load_record
+from .record import RecordError, load_record
 
 MARKS = Path(".snakemake", "diskimpact", "invalid")
 
@@ -36,7 +36,7 @@ def problem(record):
         return None
     try:
         load_record(record)
-    except (ValueError, OSError, KeyError, TypeError) as error:
+    except (RecordError, ValueError, OSError, KeyError, TypeError) as error:
         return f"{type(error).__name__}: {error}"
     return None
 
