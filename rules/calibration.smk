@@ -16,6 +16,8 @@ rule calibrate:
     input:
         CALIBRATION_TABLE,
         CALIBRATION_OUTPUTS,
+        # every point by name, so that a deleted one is made again (see rule all)
+        [f"{CALIBRATION_DIR}/points/{name}.json" for name in CALIBRATION_POINTS],
 
 
 rule calibration_point:

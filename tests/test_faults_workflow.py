@@ -8,6 +8,7 @@ import copy
 import os
 from pathlib import Path
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -206,6 +207,19 @@ def test_an_unreadable_record_is_rebuilt_once_and_then_stands(contact_times):
     assert mark_path(record, ROOT / MARKS).exists()   # it stays an input of the job, older than the record
     again = snakemake("-n", "--config", "profile=quick", f"results={out}", "--", target)
     assert "Nothing to be done" in again.stdout + again.stderr
+
+
+def test_a_deleted_calibration_point_is_made_again_with_the_table(config, tmp_path):
+    calibration = tmp_path / "calibration"
+    shutil.copytree(ROOT / "results" / "calibration", calibration)
+    moved = set_key(config, ("calibration", "table"), str(calibration / "calibration.csv"))
+    (tmp_path / "moved.yaml").write_text(yaml.safe_dump(moved))
+    args = ("-n", "--configfile", str(tmp_path / "moved.yaml"), "--config", f"results={tmp_path / 'out'}", "--", "calibrate")
+    before = snakemake(*args)
+    assert "Nothing to be done" in before.stdout + before.stderr
+    sorted((calibration / "points").glob("*.json"))[0].unlink()
+    counts = {rule for rule, _ in scheduled_jobs(snakemake(*args).stdout)}
+    assert {"calibration_point", "calibration_table", "calibration_figures"} <= counts
 
 
 # A fresh clone: checkout order must not make committed outputs look stale (diskimpact.checkout).
