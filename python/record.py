@@ -472,7 +472,8 @@ def _scene_problems(data, spec):
         return [f"params are not a valid scene: {_cut(str(error), 200)}"]
     problems = []
     rebuilt = scene.to_dict()
-    newer = {knob.name for knob in spec.knobs} - set(params)   # knobs newer than the record: their defaults
+    # knobs newer than the record ran at their defaults; the size knob names the curve, it is never newer
+    newer = {knob.name for knob in spec.knobs if knob.name != spec.size_knob} - set(params)
     if {k: v for k, v in rebuilt.items() if k not in newer} != params:
         problems.append("params are not those of the scene they build (a field changed type)")
     if not math.isclose(_number_or_nan(data["derived"].get("wall_strength")), scene.wall_strength,

@@ -95,8 +95,9 @@ def test_two_velocities_equal_to_15_digits_are_refused(velocity):
     assert_refused_naming(QUICK + ("cor_vs_velocity", "velocities"), [velocity, neighbour], "velocit")
 
 
+# the quick profile's figure 1 has model B, which takes v below its contact-window limit (0.319 c)
 @EXAMPLES
-@given(st.lists(st.floats(MIN_VELOCITY, 0.99), min_size=1, max_size=4, unique_by=fmt))
+@given(st.lists(st.floats(MIN_VELOCITY, 0.3), min_size=1, max_size=4, unique_by=fmt))
 def test_good_velocities_are_taken(velocities):
     check_like_the_workflow(mutated(QUICK + ("cor_vs_velocity", "velocities"), velocities))
 
