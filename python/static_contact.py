@@ -74,7 +74,7 @@ def press_L(disk, force, wall_decay, wall_strength):
 
 def press_A(disk, force, wall_decay, wall_strength, scratch):
     """Relax model A's disk under `force` with LAMMPS minimize; (positions, h, iterations, fmax, wall force)."""
-    from .lammps_driver import lammps_class
+    from .lammps_driver import deck_word, lammps_class
 
     datafile = Path(scratch) / "disk.data"
     if not datafile.exists():
@@ -82,7 +82,9 @@ def press_A(disk, force, wall_decay, wall_strength, scratch):
     out = Path(scratch) / "static"
     args = ["-nocite", "-log", str(Path(scratch) / "log.lammps"), "-screen", "none"]
     for name, value in {"F": repr(force), "a": repr(wall_decay), "V0": repr(wall_strength),
-                        "datafile": str(datafile), "wall": "lepton", "out": str(out)}.items():
+                        "datafile": deck_word(datafile), "wall": "lepton",
+                        "resultfile": deck_word(f"{out}.result.txt"),
+                        "finaldata": deck_word(f"{out}.final.data")}.items():
         args += ["-var", name, value]
     lmp = lammps_class()(cmdargs=args)
     try:

@@ -178,3 +178,17 @@ def test_static_contact_law_models_a_and_l_agree_at_small_loads(tmp_path):
         assert row["log_constant"] == pytest.approx(
             np.log(4 * np.pi / row["load"]) - np.pi * row["compression"] / row["load"])
     assert json.loads((tmp_path / "A.json").read_text())["deck_sha256"]
+
+
+def test_static_contact_of_model_a_runs_with_spaces_in_its_paths(tmp_path, monkeypatch):
+    import tempfile
+
+    from diskimpact.static_contact import main as static_main
+
+    scratch = tmp_path / "t mp"
+    scratch.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(scratch))
+    out = tmp_path / "my runs" / "A.csv"
+    static_main(["--model", "A", "--radius", "6", "--loads", "1e-3", "1e-3", "1", "--out", str(out)])
+    assert out.exists() and out.with_suffix(".json").exists()
+    assert list(scratch.iterdir()) == []            # the scratch folder went with the run
