@@ -1,7 +1,8 @@
 """The static contact law's table (diskimpact.static_contact) -> what the ledger quotes."""
 
 from collections import defaultdict
-import math
+
+from diskimpact.static_contact import GERL_ZIPPELIUS_CONSTANT, HERTZ_CONSTANT
 
 HERTZ, GERL_ZIPPELIUS = "deviation_hertz", "deviation_gerl_zippelius"
 
@@ -35,4 +36,4 @@ def static_summary(rows):
             if ratios:
                 nonlinearity[f"R{radius}"] = {"largest_relative_difference_A_minus_L": max(ratios, key=abs)}
     return {"runs": runs, "nonlinearity": nonlinearity,
-            "constants": {"hertz": 1 + math.log(1 - 1 / 9), "gerl_zippelius": 1 + 1 / 3}}
+            "constants": {"hertz": HERTZ_CONSTANT, "gerl_zippelius": GERL_ZIPPELIUS_CONSTANT}}

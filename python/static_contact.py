@@ -30,6 +30,7 @@ from .hertz import gerl_zippelius_compression, hertz_compression
 from .lattice import build_disk
 from .lammps_files import write_disk_data
 from .record import git_commit, software_versions
+from .spring_network import RADIUS
 
 DECK = Path(__file__).resolve().parents[1] / "lammps_inputs" / "static_A.lmp"
 COLUMNS = ("model", "radius", "lattice_angle", "wall_decay", "load", "compression", "hertz", "gerl_zippelius",
@@ -154,8 +155,8 @@ def main(argv=None):
     args = parser.parse_args(argv)
     try:
         loads = log_spaced(*args.loads)
-        if not 3 <= args.radius <= 400:
-            raise ValueError(f"--radius must lie in [3, 400] d0, got {args.radius}")
+        if not RADIUS.minimum <= args.radius <= RADIUS.maximum:
+            raise ValueError(f"--radius must lie in [{RADIUS.minimum}, {RADIUS.maximum}] d0, got {args.radius}")
     except ValueError as error:
         parser.exit(2, f"{parser.prog}: error: {error}\n")
 
