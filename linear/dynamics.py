@@ -14,6 +14,7 @@ import numpy as np
 
 from ..errors import ContactNotOverError, InstabilityError
 from ..lammps_files import gap_for
+from ..trajectory import DumpWriter, box_around
 from .network import spring_energy, stiffness_matrix
 
 WALL_CUTOFF = 1.0  # d0, as model A's table
@@ -45,9 +46,12 @@ def thermal_velocities(positions, temperature, seed):
     return velocities
 
 
-def run(disk, scene):
+def run(disk, scene, trajectory=None):
     """Integrate one impact of the linearised `disk`; return (result dict, series dict, final
-    positions). Heights are from the wall (y = 0), as in model A's deck. Raises InstabilityError or ContactNotOverError (no COR then)."""
+    positions). Heights are from the wall (y = 0), as in model A's deck. Raises InstabilityError or ContactNotOverError (no COR then).
+
+    trajectory: a diskimpact.trajectory.TrajectoryRequest: every site is written to its dump at
+    step 0, every trajectory.every steps and at the end (result["frames"] counts them)."""
     v, a, v0 = scene.impact_velocity, scene.wall_decay, scene.wall_strength
     gap = gap_for(v, a, v0, scene.gap_tolerance, scene.temperature)
     rest = disk.positions + np.array([0.0, gap - disk.positions[:, 1].min()])
@@ -75,6 +79,7 @@ def run(disk, scene):
 
     force, wall_energy, wall_force = forces(x)
     energy0 = total_energy(x, velocity, wall_energy)
+    dump = None if trajectory is None else _Frames(trajectory, x, velocity, disk.radius, walled, a, v0)
     rows = []
     over = False
     step = 0
@@ -85,6 +90,8 @@ def run(disk, scene):
             force, wall_energy, wall_force = forces(x)
             velocity += 0.5 * dt * force
         step += every
+        if dump is not None and step % trajectory.every == 0:
+            dump.write(step, x, velocity)
         ycm, vcm, ymin = float(x[:, 1].mean()), float(velocity[:, 1].mean()), float(x[:, 1].min())
         drift = (total_energy(x, velocity, wall_energy) - energy0) / energy0
         rows.append((step * dt, ycm, vcm, ymin, wall_force, wall_energy, drift))
@@ -98,9 +105,32 @@ def run(disk, scene):
         if vcm > 0 and wall_energy < threshold and (scene.temperature <= 0 or ycm >= start_height):
             over = True
             break
+    if dump is not None:
+        dump.write(step, x, velocity)
+        dump.close()
     if not over:
         raise ContactNotOverError(f"model L, v = {v} c: contact not over after {scene.max_steps} steps")
     series = dict(zip(("time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift"), map(np.array, zip(*rows))))
     result = {"cor": vcm / v, "steps": step, "gap": gap, "drift": drift,
-              "start_height": start_height, "wall_sites": n if walled is None else len(walled)}
+              "start_height": start_height, "wall_sites": n if walled is None else len(walled),
+              "frames": 0 if dump is None else dump.writer.frames}
     return result, series, x
+
+
+class _Frames:
+    """The dump of a run (diskimpact.trajectory.DumpWriter), with each site's push from the wall."""
+
+    def __init__(self, request, x, velocity, radius, walled, decay, strength):
+        self.writer = DumpWriter(request.path, box_around(x, radius))
+        self.walled, self.decay, self.strength = walled, decay, strength
+        self.write(0, x, velocity)
+
+    def write(self, step, x, velocity):
+        push = np.zeros(len(x))
+        sites = np.arange(len(x)) if self.walled is None else self.walled
+        _, near, force = wall(x[sites, 1], self.decay, self.strength)
+        push[sites[near]] = force
+        self.writer.write(step, x, velocity, push)
+
+    def close(self):
+        self.writer.close()

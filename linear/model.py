@@ -4,7 +4,8 @@ import sys
 
 from ..lattice import build_disk
 from ..models import Knob, SceneError
-from ..spring_network import LATTICE_ANGLE, RADIUS, SpringNetworkModel, network_result
+from ..spring_network import LATTICE_ANGLE, LATTICE_SITES, RADIUS, SpringNetworkModel, network_result
+from ..trajectory import TrajectoryError, TrajectorySites
 
 FORMS = ("verlet", "modes")
 
@@ -44,8 +45,11 @@ class LinearLatticeModel(SpringNetworkModel):
         if problems:
             raise SceneError("model L, form modes needs " + "; ".join(problems) + ": use form verlet")
 
-    def run(self, scene, verbose=False):
-        """Run one impact; raises InstabilityError or ContactNotOverError (no COR then)."""
+    def run(self, scene, verbose=False, trajectory=None):
+        """Run one impact; raises InstabilityError or ContactNotOverError (no COR then).
+        trajectory: a TrajectoryRequest, written by the Verlet form (the modal form has none)."""
+        if trajectory is not None and scene.form == "modes":
+            raise TrajectoryError("model L writes a trajectory in form verlet only (the modal form is the check)")
         disk = build_disk(scene.radius, float(scene.lattice_angle))
         if verbose:
             print(f"model L: R = {scene.radius} d0 ({disk.n_points} points), dt = {scene.dt:g}, "
@@ -61,7 +65,7 @@ class LinearLatticeModel(SpringNetworkModel):
         else:
             from .dynamics import run
 
-            result, series, final = run(disk, scene)
+            result, series, final = run(disk, scene, trajectory)
             integrator = "velocity Verlet on the linearised network (sparse stiffness matrix)"
             extra = {}
         if verbose:
@@ -69,8 +73,12 @@ class LinearLatticeModel(SpringNetworkModel):
         settings = {"gap": result["gap"], "wall_sites": int(result["wall_sites"]), "integrator": integrator,
                     "wall": "V0 exp(-a y) on every site, shifted to zero at y = 1 d0",
                     "start_height_of_centre": result["start_height"]} | extra
-        return network_result(scene, disk, result, series, final, settings,
-                              {"wall_sites": "sites", "gap": "d0", "start_height_of_centre": "d0", "modes": "modes"})
+        impact = network_result(scene, disk, result, series, final, settings,
+                                {"wall_sites": "sites", "gap": "d0", "start_height_of_centre": "d0", "modes": "modes"})
+        if trajectory is not None:
+            impact.trajectory = TrajectorySites(disk.positions, impact.configuration.triangles, LATTICE_SITES,
+                                                result["frames"], trajectory.every)
+        return impact
 
 
 MODEL = LinearLatticeModel()

@@ -2,7 +2,7 @@
 
     diskimpact models                            # the registered models, their knobs and units
     diskimpact impact --model A --radius 20 --velocity 0.1 [--temperature T] [--seed S]
-                      [--dt DT | --tolerance TOL] [--tag KEY=VALUE] [--out FILE]
+                      [--dt DT | --tolerance TOL] [--tag KEY=VALUE] [--out FILE] [--trajectory EVERY]
     diskimpact sweep --model A --velocity 0.1 --temperature 0.03 --seeds 1-10 \
                      --out 'runs/v0.1_s{seed}.json'   # several samples in one process
     diskimpact prepare --radius 40 --dir DIR     # data file and wall table for the deck
@@ -24,6 +24,7 @@ from .errors import ContactNotOverError, InstabilityError, ModelError
 from .impact import run_impact
 from .record import output_paths
 from .scene import Scene, SceneError, check_step_budget
+from .trajectory import check_every
 
 EXIT_BAD_INPUT = 2
 EXIT_RUN_FAILED = 1
@@ -82,6 +83,10 @@ def _add_scene_arguments(parser):
     parser.add_argument("--tag", action="append", default=[], type=_tag, metavar="KEY=VALUE",
                         help="label kept in the record (the workflow: study, knob, value)")
     parser.add_argument("--verbose", action="store_true", help="show the run's progress on stderr")
+    parser.add_argument("--trajectory", type=int, default=None, metavar="EVERY",
+                        help="write every site every EVERY steps (a multiple of 20) and at the end to "
+                             "FILE.dump beside the record: a LAMMPS dump that OVITO opens and MDAnalysis "
+                             "reads (off by default)")
     knobs = parser.add_argument_group("model knobs (only those of the chosen model are accepted)")
     for knob in models.all_knobs().values():
         kind = knob.type
@@ -152,6 +157,8 @@ def _scene(args, seed):
                                         args.calibration or tolerance.DEFAULT_TABLE,
                                         warn=seed == getattr(args, "first_seed", seed))
     check_step_budget(scene)
+    if args.trajectory is not None:
+        check_every(args.trajectory, scene.sample_every)
     return scene, choice
 
 
@@ -187,8 +194,11 @@ def _impact(args):
     if out is not None:
         if out.suffix != ".json":
             raise SceneError(f"--out must be a file path ending in .json, got {out}")
-        _check_writable("--out", output_paths(out).values())
-    record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, choice=choice)
+        _check_writable("--out", output_paths(out, args.trajectory is not None).values())
+    elif args.trajectory is not None:
+        raise SceneError("--trajectory writes FILE.dump beside the record: give --out FILE.json")
+    record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, choice=choice,
+                        trajectory=args.trajectory)
     print(record.to_json())
     return 0
 
@@ -199,10 +209,12 @@ def _sweep(args):
     args.first_seed = args.seeds[0]
     scenes = [_scene(args, seed) for seed in args.seeds]  # all validated before any run
     _check_writable("--out", [path for seed in args.seeds
-                              for path in output_paths(Path(args.out.replace("{seed}", str(seed)))).values()])
+                              for path in output_paths(Path(args.out.replace("{seed}", str(seed))),
+                                                       args.trajectory is not None).values()])
     for number, (scene, choice) in enumerate(scenes, 1):
         out = Path(args.out.replace("{seed}", str(scene.seed)))
-        record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, choice=choice)
+        record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, choice=choice,
+                            trajectory=args.trajectory)
         print(json.dumps({"seed": scene.seed, "cor": record.cor, "record": str(out)}))
         print(f"[{number}/{len(scenes)}] seed {scene.seed}: COR {record.cor:.6f} "
               f"({record.wall_seconds:.1f} s)", file=sys.stderr)

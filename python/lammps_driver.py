@@ -22,7 +22,8 @@ from .errors import ContactNotOverError, InstabilityError, ModelError
 from .lammps_files import THERMAL_MARGIN, gap_for, write_disk_data, write_wall_table
 from .lattice import build_disk
 from .models import Knob
-from .spring_network import LATTICE_ANGLE, RADIUS, SpringNetworkModel, network_result
+from .spring_network import LATTICE_ANGLE, LATTICE_SITES, RADIUS, SpringNetworkModel, network_result
+from .trajectory import TrajectorySites, frame_steps
 
 DECK = Path(__file__).resolve().parents[1] / "lammps_inputs" / "impact_A.lmp"
 WALL_FORMS = ("table", "lepton")
@@ -51,11 +52,14 @@ def lammps_class():
     return _lammps_class
 
 
-def deck_variables(scene, datafile, tablefile, out_prefix):
+def deck_variables(scene, datafile, tablefile, out_prefix, trajectory=None):
     """The -var settings that make the deck run `scene`, its outputs named out_prefix.series.txt,
-    .result.txt and .final.data; every file name quoted (deck_word), so a space in it is safe."""
+    .result.txt and .final.data; every file name quoted (deck_word), so a space in it is safe.
+    trajectory: a diskimpact.trajectory.TrajectoryRequest (the dump's interval and file) or None."""
     out_prefix = str(out_prefix)
-    return {
+    dump = {} if trajectory is None else {"trajectory": str(trajectory.every),
+                                          "trajectoryfile": deck_word(trajectory.path)}
+    return dump | {
         "v": repr(float(scene.impact_velocity)),
         "T": repr(float(scene.temperature)),
         "seed": str(scene.seed),
@@ -124,21 +128,27 @@ class LatticeModel(SpringNetworkModel):
         """Inverted lattice triangles: a point went through the opposite bond."""
         return results["inverted_triangles"] > 0
 
-    def run(self, scene, verbose=False):
-        """Run one impact; raises InstabilityError or ContactNotOverError (no COR then)."""
+    def run(self, scene, verbose=False, trajectory=None):
+        """Run one impact; raises InstabilityError or ContactNotOverError (no COR then).
+        trajectory: a TrajectoryRequest, the deck's own dump of every site (see the deck)."""
         disk, datafile = _disk_file(scene.radius, float(scene.lattice_angle))
         tablefile = _table_file(scene.wall_decay, scene.wall_strength, scene.table_points)
         with tempfile.TemporaryDirectory(prefix="diskimpact-A-") as scratch:
             work = Path(scratch)
             prefix = work / "impact"
             positions, lammps_version = _run_deck(scene, datafile, tablefile, prefix, work / "log.lammps",
-                                                  verbose)
+                                                  verbose, trajectory)
             result = _read_result(work / "impact.result.txt")
             series = _read_series(work / "impact.series.txt")
         if result["contact_over"] != 1:
             raise ContactNotOverError(
                 f"model A, v = {scene.impact_velocity} c: contact not over after {scene.max_steps} steps")
-        return _impact_result(scene, disk, result, series, positions, lammps_version)
+        impact = _impact_result(scene, disk, result, series, positions, lammps_version)
+        if trajectory is not None:
+            impact.trajectory = TrajectorySites(disk.positions, impact.configuration.triangles, LATTICE_SITES,
+                                                len(frame_steps(result["steps"], trajectory.every)),
+                                                trajectory.every)
+        return impact
 
 
 MODEL = LatticeModel()
@@ -169,10 +179,10 @@ def _input_folder():
     return folder
 
 
-def _run_deck(scene, datafile, tablefile, prefix, log, verbose):
+def _run_deck(scene, datafile, tablefile, prefix, log, verbose, trajectory=None):
     lammps = lammps_class()
     args = ["-nocite", "-log", str(log), "-screen", "/dev/stderr" if verbose else "none"]
-    for name, value in deck_variables(scene, datafile, tablefile, prefix).items():
+    for name, value in deck_variables(scene, datafile, tablefile, prefix, trajectory).items():
         args += ["-var", name, value]
     lmp = lammps(cmdargs=args)
     try:

@@ -119,6 +119,7 @@ class ImpactResult(Measures):
     results: dict = field(default_factory=dict)
     units: dict = field(default_factory=dict)
     versions: dict = field(default_factory=dict)
+    trajectory: object = None  # a diskimpact.trajectory.TrajectorySites when the run wrote one
 
 
 class RecordError(ValueError):
@@ -262,32 +263,47 @@ def param_units(spec):
     return {name: unit for name, (_, unit, _) in SHARED_FIELDS.items()} | spec.param_units()
 
 
-def output_paths(record_path):
-    """{role: path} of the files written for a record at `record_path` (FILE.json)."""
+def output_paths(record_path, trajectory=False):
+    """{role: path} of the files written for a record at `record_path` (FILE.json); with
+    trajectory, also the dump FILE.dump (diskimpact.trajectory)."""
     record_path = Path(record_path)
     if record_path.suffix != ".json":
         raise ValueError(f"a record path ends in .json, got {record_path}")
     stem = record_path.with_suffix("")
-    return {"record": record_path, "series": stem.with_name(stem.name + ".npz"),
-            "final_data": stem.with_name(stem.name + ".final.data")}
+    paths = {"record": record_path, "series": stem.with_name(stem.name + ".npz"),
+             "final_data": stem.with_name(stem.name + ".final.data")}
+    if trajectory:
+        paths["trajectory"] = stem.with_name(stem.name + ".dump")
+    return paths
 
 
-def write_outputs(record, result, record_path):
-    """Write the record, its series (.npz) and its final configuration (.final.data).
+def staged_trajectory(record_path):
+    """A temporary name beside the record for the dump a run writes while it runs; write_outputs
+    renames it into place (or the caller removes it, if the run failed)."""
+    path = output_paths(record_path, trajectory=True)["trajectory"]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return _temporary_beside(path)
+
+
+def write_outputs(record, result, record_path, trajectory=None):
+    """Write the record, its series (.npz) and its final configuration (.final.data); with
+    trajectory (the staged dump the run wrote, see staged_trajectory), move it to FILE.dump.
 
     Each file goes to a temporary name first and is renamed into place once all are written,
     so a failed or killed write never leaves a record whose series is missing.
     """
-    paths = output_paths(record_path)
+    paths = output_paths(record_path, trajectory is not None)
     paths["record"].parent.mkdir(parents=True, exist_ok=True)
-    record.outputs = {"series": paths["series"].name, "final_data": paths["final_data"].name}
-    staged = {role: _temporary_beside(path) for role, path in paths.items()}
+    record.outputs = {role: paths[role].name for role in paths if role != "record"}
+    staged = {role: _temporary_beside(path) for role, path in paths.items() if role != "trajectory"}
+    if trajectory is not None:
+        staged["trajectory"] = Path(trajectory)
     try:
         with staged["series"].open("wb") as handle:
             np.savez_compressed(handle, **series_arrays(result))
         write_configuration_data(staged["final_data"], result.configuration, record.model_label)
         staged["record"].write_text(record.to_json() + "\n")
-        for role in ("series", "final_data", "record"):  # the record last: it vouches for the others
+        for role in [*(r for r in staged if r != "record"), "record"]:  # the record last: it vouches for the others
             staged[role].replace(paths[role])
     finally:
         for path in staged.values():
@@ -311,6 +327,12 @@ def series_arrays(result):
                   bonds=np.asarray(c.bonds, dtype=np.int64).reshape(-1, 2),
                   triangles=np.asarray(c.triangles, dtype=np.int64).reshape(-1, 3),
                   disk_radius=np.float64(c.radius))
+    if result.trajectory is not None:
+        arrays.update(trajectory_reference=np.asarray(result.trajectory.reference, dtype=float),
+                      trajectory_triangles=np.asarray(result.trajectory.triangles, dtype=np.int64).reshape(-1, 3),
+                      trajectory_masses=np.ones(len(result.trajectory.reference)) if result.trajectory.masses is None
+                      else np.asarray(result.trajectory.masses, dtype=float),
+                      trajectory_every=np.int64(result.trajectory.every))
     return arrays
 
 

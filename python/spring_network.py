@@ -12,6 +12,7 @@ from .record import Configuration, ImpactResult
 
 RADIUS = Knob("radius", defaults.LATTICE_RADIUS, "d0", "disk radius (20: 1459 points)", int, minimum=3,
               maximum=400)
+LATTICE_SITES = "the lattice's mass points (triangles: the lattice's own)"
 LATTICE_ANGLE = Knob("lattice_angle", 0.0, "degrees", "lattice turned by this angle (0: a bond along the wall)",
                      minimum=-180, maximum=180)
 
