@@ -14,6 +14,8 @@
     figure6 RECORD.json OUT.png             (a record with its .npz and .final.data beside it)
     figure7 A_VS_B.csv OUT.png [--summary SUMMARY.json]
     calibration TABLE.csv OUTDIR            figures 8 and 9 (PNG and PDF), stability.csv, speedup.csv
+    trajectory RECORD.json OUT.csv OUT.json per frame of its dump: triangle strains, kinetic energy
+                                            by ring, contact width; OUT.json: the run's extremes
 """
 
 import argparse
@@ -150,6 +152,14 @@ def _calibration(args):
     calibration.write_outputs(args.table, args.outdir)
 
 
+def _trajectory(args):
+    from .trajectory import COLUMNS, trajectory_table  # MDAnalysis: loaded for this command only
+
+    rows, summary_ = trajectory_table(args.record)
+    tables.write_csv(args.out, rows, COLUMNS)
+    Path(args.summary).write_text(json.dumps(_finite_or_null(summary_), indent=2) + "\n")
+
+
 def build_parser():
     parser = argparse.ArgumentParser(prog="python -m diskimpact.analysis", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -182,6 +192,11 @@ def build_parser():
     p.add_argument("summary", type=Path)
     p.add_argument("runs", nargs="+", type=Path)
     p.set_defaults(func=_static_contact)
+    p = commands.add_parser("trajectory")
+    p.add_argument("record", type=Path)
+    p.add_argument("out", type=Path)
+    p.add_argument("summary", type=Path)
+    p.set_defaults(func=_trajectory)
     p = commands.add_parser("calibration")
     p.add_argument("table", type=Path)
     p.add_argument("outdir", type=Path)
