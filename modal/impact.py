@@ -8,15 +8,19 @@ import numpy as np
 
 from .. import contact, defaults
 from ..record import Configuration, ImpactResult
-from . import hamiltonian, integrate, modes, rim, thermal
+from . import hamiltonian, integrate, modes, rim, sites, thermal
 from .model import INTEGRATORS
 
 WINDOW_GROWTH = 2.0  # a window found too narrow is redone this much wider (at most pi/2)
 RIM_POINTS = 360     # points of the rim in the configuration a record keeps
 
 
-def run_modal_impact(scene, verbose=False, table=None):
-    """Run one model B impact of `scene`; return its ImpactResult (see ModalModel.run)."""
+def run_modal_impact(scene, verbose=False, table=None, dump=None):
+    """Run one model B impact of `scene`; return its ImpactResult (see ModalModel.run).
+
+    dump: a diskimpact.trajectory.TrajectoryRequest: the sites of sites.polar_grid written at
+    step 0, every dump.every steps and the last, and the ImpactResult's trajectory says what
+    they are; None: no trajectory (the run is the same either way)."""
     selection = "given table" if table is not None else (
         "paper box" if modes.paper_truncation(scene.modes) else "lowest frequencies")
     if table is None:
@@ -32,21 +36,30 @@ def run_modal_impact(scene, verbose=False, table=None):
     roughness = _thermal_roughness(q0, p0, probe, table)
     half_width = rim.window_half_width(estimate, roughness, scene.wall_decay)
     margin = roughness if scene.temperature > 0 else 0.0
-    system, trajectory, start_height, restarts = _run_widening_window(
+    grid = None if dump is None else sites.polar_grid(table)
+    system, trajectory, start_height, restarts, frames = _run_widening_window(
         scene, table, q0, p0, stop_energy, half_width, scene.quadrature_spacing,
-        scene.integrator, margin)
+        scene.integrator, margin, dump, grid)
     if verbose:
         print(f"model B: contact over after {trajectory.steps} steps (t = {trajectory.steps * scene.dt:.4g} R/c), "
               f"COR {trajectory.final.p0 / (mass * scene.impact_velocity):.6f}, window widened {restarts} times",
               file=sys.stderr)
-    return _impact_result(scene, table, selection, system, trajectory, start_height, estimate,
-                          restarts, q0)
+    result = _impact_result(scene, table, selection, system, trajectory, start_height, estimate,
+                            restarts, q0)
+    if dump is not None:
+        result.trajectory = sites.trajectory_sites(grid, frames, dump.every)
+    return result
 
 
-def _run_widening_window(scene, table, q0, p0, stop_energy, half_width, spacing, integrator, margin):
+def _run_widening_window(scene, table, q0, p0, stop_energy, half_width, spacing, integrator, margin,
+                         dump=None, grid=None):
     """Integrate the impact; redo it on a wider window while the window's ends carry more
     than rim.EDGE_TOLERANCE of the wall integral (at pi/2 the window is the whole lower rim,
-    the model's own integral). Returns (system, trajectory, start height, restarts).
+    the model's own integral). Returns (system, trajectory, start height, restarts, frames).
+
+    dump (a TrajectoryRequest) and grid (a sites.PolarGrid): each run writes the grid's
+    frames to dump.path afresh, so the file holds the accepted run's only; frames counts them
+    (0 without a dump).
 
     margin (R) raises the start above the height where the wall energy is negligible, so that
     thermal rim motion cannot reach the wall early; with a margin the contact is only over
@@ -57,14 +70,21 @@ def _run_widening_window(scene, table, q0, p0, stop_energy, half_width, spacing,
                                           spacing)
         start_height = _start_height(system, q0, stop_energy) + margin
         state = hamiltonian.State(start_height, -system.mass * scene.impact_velocity, q0, p0)
-        with _one_blas_thread():
-            trajectory = integrate.run_impact_dynamics(
-                system, state, scene.dt, stop_energy, sample_every=scene.sample_every,
-                max_steps=scene.max_steps, drift_bound=scene.energy_drift_bound,
-                integrator=integrator, return_height=start_height if margin > 0 else None)
+        frames = None if dump is None else sites.SiteFrames(dump.path, grid, system, state)
+        observers = () if frames is None else (integrate.Every(dump.every, (frames.observe,)).observe,)
+        try:
+            with _one_blas_thread():
+                trajectory = integrate.run_impact_dynamics(
+                    system, state, scene.dt, stop_energy, sample_every=scene.sample_every,
+                    max_steps=scene.max_steps, drift_bound=scene.energy_drift_bound,
+                    integrator=integrator, return_height=start_height if margin > 0 else None,
+                    observers=observers)
+        finally:
+            if frames is not None:
+                frames.close()
         if (trajectory.max_edge_share <= rim.EDGE_TOLERANCE
                 or system.quadrature.half_width >= math.pi / 2):
-            return system, trajectory, start_height, restarts
+            return system, trajectory, start_height, restarts, 0 if frames is None else frames.frames
         half_width = min(math.pi / 2, WINDOW_GROWTH * system.quadrature.half_width)
         restarts += 1
 

@@ -363,7 +363,7 @@ class Trajectory:
 
 
 def run_impact_dynamics(system, state, dt, stop_energy, sample_every=10, max_steps=10**7,
-                        drift_bound=1e-3, integrator="yoshida4", return_height=None):
+                        drift_bound=1e-3, integrator="yoshida4", return_height=None, observers=()):
     """Integrate from `state` until contact is over; return a Trajectory.
 
     Contact is over when the centre of mass moves away (p0 > 0), the wall energy is back
@@ -372,7 +372,8 @@ def run_impact_dynamics(system, state, dt, stop_energy, sample_every=10, max_ste
     `sample_every` steps (and at the end) the series get a sample and the energy is checked:
     a non-finite value or |H - H0| / H0 > drift_bound raises InstabilityError; running past
     max_steps raises ContactNotOverError. The steps are those of `integrator` (a key of
-    STEPPERS), driven by run_until.
+    STEPPERS), driven by run_until. observers: more observers, each seeing every step after
+    the run's own (a trajectory's frames, sites.SiteFrames); none by default.
     """
     state = State(float(state.y0), float(state.p0), np.asarray(state.q, dtype=float),
                   np.asarray(state.p, dtype=float))
@@ -382,7 +383,7 @@ def run_impact_dynamics(system, state, dt, stop_energy, sample_every=10, max_ste
     sampler = Sampler(SERIES, impact_measure(system, dt, guard))
     extremes = Extremes()
     sampled = Every(sample_every, (guard.observe, sampler.observe))
-    observers = (sampled.observe, extremes.observe, StepBudget(max_steps, dt).observe)
+    observers = (sampled.observe, extremes.observe, StepBudget(max_steps, dt).observe, *observers)
     step = make_integrator_step(integrator, system, dt, wall_forces)
     with np.errstate(over="ignore", invalid="ignore"):  # the guard reports a blow-up
         steps, final, _ = run_until(state, wall, step, contact_over(stop_energy, return_height),

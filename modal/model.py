@@ -72,8 +72,10 @@ class ModalModel(Model):
     def legend_label(self, params):
         return f"{self.label}, {params['modes']} modes"
 
-    def run(self, scene, verbose=False, table=None):
-        """Run one impact; table (a modes.ModeTable) replaces the one scene.modes selects.
+    def run(self, scene, verbose=False, table=None, trajectory=None):
+        """Run one impact; table (a modes.ModeTable) replaces the one scene.modes selects;
+        trajectory: a diskimpact.trajectory.TrajectoryRequest, the dump of a polar grid of
+        points inside the disk (modal/sites.py), None for none.
 
         Raises InstabilityError if the run goes unstable, ContactNotOverError if contact is not
         over after scene.max_steps. The integrator is imported here, so that asking the
@@ -81,7 +83,7 @@ class ModalModel(Model):
         """
         from .impact import run_modal_impact
 
-        return run_modal_impact(scene, verbose, table)
+        return run_modal_impact(scene, verbose, table, trajectory)
 
 
 @functools.cache
