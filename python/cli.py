@@ -6,6 +6,8 @@
     diskimpact sweep --model A --velocity 0.1 --temperature 0.03 --seeds 1-10 \
                      --out 'runs/v0.1_s{seed}.json'   # several samples in one process
     diskimpact prepare --radius 40 --dir DIR     # data file and wall table for the deck
+    diskimpact movie RECORD --out impact.gif [--color strain|shear|speed] [--fps N]
+                     [--max-frames N] [--dpi N]   # a run's --trajectory drawn as a GIF (or MP4)
 
 `impact` prints one JSON record and, with --out, writes it there with the time series
 beside it. Bad input gets one message on stderr, exit status 2, and nothing written.
@@ -19,7 +21,7 @@ import shlex
 import sys
 import tempfile
 
-from . import defaults, models
+from . import defaults, models, movie
 from .errors import ContactNotOverError, InstabilityError, ModelError
 from .impact import run_impact
 from .record import output_paths
@@ -60,7 +62,26 @@ def build_parser():
     prepare.add_argument("--wall-decay", type=float, default=defaults.LATTICE_WALL_DECAY, help="a in 1/d0")
     prepare.add_argument("--table-points", type=int, default=defaults.WALL_TABLE_POINTS)
     prepare.add_argument("--dir", type=Path, required=True, help="folder to write into")
+
+    _add_movie_arguments(commands.add_parser(
+        "movie", help="draw a record's trajectory (an impact run with --trajectory) as a GIF or MP4"))
     return parser
+
+
+def _add_movie_arguments(parser):
+    parser.add_argument("record", type=Path, help="a record (FILE.json) whose run wrote FILE.dump")
+    parser.add_argument("--out", type=Path, required=True, help="the movie: FILE.gif, or FILE.mp4 with ffmpeg")
+    parser.add_argument("--color", default="strain", choices=tuple(movie.COLOURINGS),
+                        help="colour the triangles by area change det F - 1 (strain, default), shear "
+                             "strain (shear) or site speed over the impact velocity (speed)")
+    parser.add_argument("--fps", type=int, default=movie.DEFAULT_FPS,
+                        help=f"frames per second (default {movie.DEFAULT_FPS})")
+    parser.add_argument("--max-frames", type=int, default=movie.DEFAULT_MAX_FRAMES,
+                        help=f"draw at most this many of the dump's frames, evenly spread, first and last "
+                             f"kept (default {movie.DEFAULT_MAX_FRAMES})")
+    parser.add_argument("--dpi", type=int, default=movie.DEFAULT_DPI,
+                        help=f"pixels per inch of the {movie.FIGURE_INCHES[0]:g} x {movie.FIGURE_INCHES[1]:g} "
+                             f"inch frame (default {movie.DEFAULT_DPI})")
 
 
 def _add_scene_arguments(parser):
@@ -172,6 +193,8 @@ def main(argv=None):
             return _impact(args)
         if args.command == "sweep":
             return _sweep(args)
+        if args.command == "movie":
+            return _movie(args)
         return _prepare(args)
     except SceneError as error:
         print(f"diskimpact: error: {_one_line(error)}", file=sys.stderr)
@@ -218,6 +241,15 @@ def _sweep(args):
         print(json.dumps({"seed": scene.seed, "cor": record.cor, "record": str(out)}))
         print(f"[{number}/{len(scenes)}] seed {scene.seed}: COR {record.cor:.6f} "
               f"({record.wall_seconds:.1f} s)", file=sys.stderr)
+    return 0
+
+
+def _movie(args):
+    _check_writable("--out", [args.out])
+    summary = movie.render(args.record, args.out, color=args.color, fps=args.fps,
+                           max_frames=args.max_frames, dpi=args.dpi)
+    print(f"wrote {summary.path}: {summary.frames} frames, {summary.bytes / 1000:.0f} kB, "
+          f"{summary.seconds:.1f} s")
     return 0
 
 
