@@ -26,6 +26,7 @@ include: "rules/tables.smk"
 include: "rules/figures.smk"
 include: "rules/calibration.smk"
 include: "rules/verify.smk"
+include: "rules/trajectories.smk"
 
 
 rule all:
@@ -37,3 +38,4 @@ rule all:
         # file only when a job after it reruns anyway (snakemake/snakemake#1978).
         RUN_FILES,
         STATIC_RUNS,
+        TRAJECTORY_OUTPUTS,

@@ -51,6 +51,10 @@ profiles:
         - {model: B, modes: 437, dt: 1.25e-3, vary: {wall_decay: [500]}}   # a R; a stiffer wall needs a shorter step
         - {model: B, modes: 437}   # model B at its paper settings
         - {model: L, vary: {radius: [5, 6, 8]}}   # model A's network, linearised springs
+    trajectories:                  # watch an impact: its dump (OVITO, MDAnalysis), strain table and movie
+      every: 200                   # steps between frames (a multiple of 20)
+      scenes:
+        - {model: A, radius: 8, temperature: 0.05, velocity: 0.2, seed: 1}   # figure 6's scene
 
   paper:               # the seed's settings; time steps chosen by --tolerance from results/calibration
     results: results
@@ -102,6 +106,10 @@ profiles:
         - {model: B, modes: 1189, dt: 1.25e-3, tolerance: null, vary: {wall_decay: [500, 2000]}}   # 2000: model A's a R at R = 20; a stiffer wall needs a shorter step
         - {model: B, modes: 1189}
         - {model: L, dt: 3.2e-3, tolerance: null, vary: {radius: [10, 20, 30, 40]}}   # A - B = (A - L) + (L - B) against 1/R
+    trajectories:                  # watch an impact: its dump (OVITO, MDAnalysis), strain table and movie
+      every: 1000                  # steps between frames: 1.6 sqrt(m/kappa), 80 frames over the contact
+      scenes:
+        - {model: A, radius: 20, velocity: 0.1}   # T = 0 at the paper's step
 
 # `snakemake -j2 verify`: rerun this share of a profile's records (drawn with this seed among
 # those whose settings --tolerance chose) at the paper's settings, in `parts` parallel jobs.

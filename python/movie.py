@@ -4,10 +4,11 @@ Each frame shows the disk's triangles (the record's trajectory_triangles over th
 sites) coloured by one of COLOURINGS:
 
     strain  area change det F - 1 of each triangle (analysis/strain.py): < 0 compressed,
-            > 0 dilated; a diverging colour map with limits +-max |det F - 1| over the movie
-    shear   (lambda_2 - lambda_1) / 2 of each triangle, from 0 to its largest in the movie
+            > 0 dilated; a diverging colour map, limits +-(the 99.9th percentile of
+            |det F - 1| over the movie; beyond them the end colours)
+    shear   (lambda_2 - lambda_1) / 2 of each triangle, from 0 to its 99.9th percentile
     speed   |v| / v (site speed over the impact velocity), the mean over a triangle's three
-            sites, from 0 to its largest in the movie
+            sites, from 0 to its 99.9th percentile
 
 with the wall (y = 0, hatched below), the time in R / c, and the wall force of the record's
 series (Y R against R / c) in an inset, a marker at the frame's time. Lengths are drawn in R
@@ -239,9 +240,14 @@ def _series(record, record_path):
     return series
 
 
+CLIP_PERCENTILE = 99.9  # the colour scale ends here: a few crushed triangles would wash out the rest
+
+
 def colour_limits(values, colouring):
-    """(low, high) fixed over the movie: +-max |value| (diverging) or 0 .. max."""
-    top = float(np.max(np.abs(values))) if values.size else 0.0
+    """(low, high) fixed over the movie: +-top (diverging) or 0 .. top, top the 99.9th
+    percentile of |value| over every triangle of every frame (the few beyond it take the end
+    colour: a plastic run's crushed triangles would otherwise wash out the elastic field)."""
+    top = float(np.percentile(np.abs(values), CLIP_PERCENTILE)) if values.size else 0.0
     top = top if top > 0 else 1e-6  # a disk at rest: a colour bar still needs a range
     return (-top, top) if colouring.diverging else (0.0, top)
 

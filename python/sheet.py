@@ -37,6 +37,7 @@ class Row:
     tags: dict
     seeds: tuple | None = None
     tolerance: str | None = None   # what --tolerance gets ("cor=0.001"), None: the fields' settings
+    trajectory: int | None = None  # steps between the frames of its dump (--trajectory), None: none
 
     @property
     def model(self):
@@ -64,6 +65,8 @@ class Row:
             words += ["--tolerance", self.tolerance]
             if calibration is not None:
                 words += ["--calibration", str(calibration)]
+        if self.trajectory is not None:
+            words += ["--trajectory", str(self.trajectory)]
         for key, value in sorted(self.tags.items()):
             words += ["--tag", f"{key}={_tag_text(value)}"]
         return shlex.join(words)
@@ -197,7 +200,26 @@ def build_sheet(profile, calibration=None):
         sheet.require_distinct_curves(study)
     _temperature_sweep(sheet, profile["temperature_sweep"])
     _a_vs_b(sheet, profile["a_vs_b"])
+    _trajectories(sheet, profile.get("trajectories"))
     return sheet
+
+
+def _trajectories(sheet, study):
+    """One impact per scene, each writing a trajectory every `every` steps (none without the study)."""
+    if study is None:
+        return
+    from .trajectory import check_every
+
+    for entry in study["scenes"]:
+        _sweep_keys_only("trajectories", entry)
+        for fields in expand(entry):
+            row = Row("trajectories", row_name(fields), fields, {"study": "trajectories"},
+                      tolerance=_tolerance(study, entry), trajectory=study["every"])
+            try:
+                check_every(row.trajectory, row.scene().sample_every)
+            except SceneError as error:
+                raise SceneError(f"config, study trajectories: {error}".replace("--trajectory", "every")) from None
+            sheet.add(row)
 
 
 def _once_each(study, keys, what):

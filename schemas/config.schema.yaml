@@ -223,6 +223,22 @@ $defs:
                   minItems: 1
                   uniqueItems: true
                   items: {type: integer, minimum: 3, maximum: 400}
+      trajectories:
+        type: object
+        description: >
+          impacts that write a trajectory (a dump OVITO and MDAnalysis read), each with its
+          strain table and a movie; `every`: steps between frames, a multiple of 20
+        required: [every, scenes]
+        additionalProperties: false
+        properties:
+          every: {type: integer, minimum: 20, maximum: 1000000}
+          scenes:
+            type: array
+            minItems: 1
+            items:
+              allOf:
+                - {$ref: "#/$defs/entry"}
+                - {required: [model, velocity]}
       a_vs_b:
         type: object
         required: [velocities, series]

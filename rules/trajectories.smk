@@ -1,0 +1,60 @@
+# Impacts that write a trajectory: the dump (kept until its table and movie are made), the
+# strain table and summary over it, and a movie (diskimpact movie).
+from types import SimpleNamespace
+
+TRAJECTORY_RUN = f"{OUT}/runs/trajectories/{{name}}"
+TRAJECTORY_ROWS = SHEET.select("trajectories")
+TRAJECTORY_NAMES = [row.name for row in TRAJECTORY_ROWS]
+TRAJECTORY_OUTPUTS = [f"{OUT}/{kind}/trajectories/{name}.{ext}" for name in TRAJECTORY_NAMES
+                      for kind, ext in (("tables", "csv"), ("tables", "json"), ("movies", "gif"))]
+
+ruleorder: trajectory_impact > impact
+
+
+rule trajectory_impact:
+    input:
+        lambda wc: model_inputs(SimpleNamespace(study="trajectories", name=wc.name)),
+    output:
+        **{role: TRAJECTORY_RUN + ext for role, ext in IMPACT_FILES.items()},
+        # a dump is big (a paper-profile one is tens of MB): it goes once its table and movie exist
+        dump=temp(TRAJECTORY_RUN + ".dump"),
+    log:
+        f"{OUT}/logs/trajectories/{{name}}.log",
+    benchmark:
+        f"{OUT}/benchmarks/trajectories/{{name}}.tsv"
+    params:
+        args=lambda wc: SHEET.get("trajectories", wc.name).cli_args(CALIBRATION_TABLE),
+    threads: 1
+    resources:
+        runtime=120,
+    shell:
+        "{DISKIMPACT} impact {params.args} --out {output.record:q} > /dev/null 2> {log:q}"
+
+
+rule trajectory_table:
+    input:
+        record=TRAJECTORY_RUN + ".json",
+        series=TRAJECTORY_RUN + ".npz",
+        dump=TRAJECTORY_RUN + ".dump",
+    output:
+        table=f"{OUT}/tables/trajectories/{{name}}.csv",
+        summary=f"{OUT}/tables/trajectories/{{name}}.json",
+    log:
+        f"{OUT}/logs/tables/trajectories/{{name}}.log",
+    shell:
+        "{ANALYSIS} trajectory {input.record:q} {output.table:q} {output.summary:q} 2> {log:q}"
+
+
+rule movie:
+    input:
+        record=TRAJECTORY_RUN + ".json",
+        series=TRAJECTORY_RUN + ".npz",
+        dump=TRAJECTORY_RUN + ".dump",
+    output:
+        report(f"{OUT}/movies/trajectories/{{name}}.gif", caption="../report/movie.rst", category="Movies"),
+    log:
+        f"{OUT}/logs/movies/{{name}}.log",
+    resources:
+        runtime=30,
+    shell:
+        "{DISKIMPACT} movie {input.record:q} --out {output:q} > {log:q} 2>&1"
