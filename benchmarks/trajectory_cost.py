@@ -9,6 +9,11 @@ case runs `repeats` times, alternating off and on so that a drifting machine loa
 alike; the table keeps the median wall seconds, the throughput (site-steps or mode-steps per
 second) and the dump's size. Off means no trajectory at all: the model runs exactly as it does
 in every workflow job.
+
+With --deck-before REV it also runs the model A deck as a person does (`lmp -in`, v = 0.1 c,
+R = 20, no trajectory) against the deck of git revision REV (before trajectories existed),
+alternating, and keeps the fastest and the median of each: the cost of the trajectory lines
+in a deck that writes none.
 """
 
 import argparse
@@ -17,6 +22,8 @@ import os
 from pathlib import Path
 import platform
 import statistics
+import subprocess
+import sys
 import tempfile
 import time
 
@@ -48,13 +55,45 @@ def timed(scene, folder, every):
     return seconds, record, size
 
 
+DECK = Path("lammps_inputs/impact_A.lmp")
+
+
+def deck_seconds(deck, folder):
+    """Wall seconds of one plain `lmp -in deck -var v 0.1` run, its outputs in `folder`."""
+    lmp = Path(sys.prefix) / "bin" / "lmp"
+    started = time.perf_counter()
+    subprocess.run([str(lmp), "-in", str(deck), "-var", "v", "0.1", "-var", "out", str(Path(folder) / "deck"),
+                    "-log", "none", "-screen", "none"], check=True)
+    return time.perf_counter() - started
+
+
+def deck_comparison(revision, repeats):
+    """{deck: {fastest, median, seconds}} of the deck now and at `revision`, run alternately."""
+    with tempfile.TemporaryDirectory(prefix="diskimpact-bench-") as folder:
+        before = Path(folder) / "impact_A_before.lmp"
+        before.write_text(subprocess.run(["git", "show", f"{revision}:{DECK}"], check=True, capture_output=True,
+                                         text=True).stdout)
+        seconds = {"now": [], revision: []}
+        for _ in range(repeats):
+            seconds["now"].append(deck_seconds(DECK, folder))
+            seconds[revision].append(deck_seconds(before, folder))
+    for name, times in seconds.items():
+        print(f"deck {name}, no trajectory: fastest {min(times):.2f} s, median {statistics.median(times):.2f} s")
+    return {name: {"fastest": min(times), "median": statistics.median(times), "seconds": times}
+            for name, times in seconds.items()}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--every", type=int, nargs="+", default=[200, 1000])
     parser.add_argument("--models", nargs="+", default=list(SCENES))
+    parser.add_argument("--deck-before", default=None, metavar="REV",
+                        help="also time the deck without a trajectory against its version at git revision REV")
+    parser.add_argument("--deck-repeats", type=int, default=6)
     parser.add_argument("--out", type=Path, default=Path("results/bench/trajectory_cost.json"))
     args = parser.parse_args()
+    decks = None if args.deck_before is None else deck_comparison(args.deck_before, args.deck_repeats)
     rows = []
     with tempfile.TemporaryDirectory(prefix="diskimpact-bench-") as folder:
         for name in args.models:
@@ -84,6 +123,7 @@ def main():
         "what": __doc__.split("\n\n")[0],
         "repeats": args.repeats,
         "rows": rows,
+        "deck_without_trajectory": decks,
         "machine": {"cpus": os.cpu_count(), "platform": platform.platform()},
         "versions": software_versions(),
         "commit": git_commit(),
