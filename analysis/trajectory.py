@@ -33,7 +33,7 @@ from diskimpact.record import output_paths
 from diskimpact.trajectory import WALL_FORCE_COLUMN
 
 from .base import UnreadableRecord, read_record
-from .strain import edge_strains, triangle_edges, triangle_strains
+from diskimpact.strain import edge_strains, triangle_edges, triangle_strains
 
 RINGS = 10
 STRAIN_COLUMNS = ("min_strain", "max_strain", "max_shear", "min_area_change", "max_area_change",

@@ -29,7 +29,7 @@ import time
 import numpy as np
 
 from . import models
-from .analysis.strain import triangle_strains
+from .strain import triangle_strains
 from .record import RecordError, load_record
 from .trajectory import read_frames
 

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from diskimpact import units
-from diskimpact.analysis.strain import edge_strains, triangle_edges, triangle_strains
+from diskimpact.strain import edge_strains, triangle_edges, triangle_strains
 from diskimpact.analysis.trajectory import COLUMNS, RINGS, trajectory_table
 from diskimpact.cli import main
 from diskimpact.lattice import build_disk, triangles
