@@ -29,8 +29,7 @@ import numpy as np
 
 from diskimpact import models
 from diskimpact.contact import CONTACT_FORCE_FRACTION
-from diskimpact.record import output_paths
-from diskimpact.trajectory import WALL_FORCE_COLUMN
+from diskimpact.trajectory import WALL_FORCE_COLUMN, TrajectoryError, dump_beside
 
 from .base import UnreadableRecord, read_record
 from diskimpact.strain import edge_strains, triangle_edges, triangle_strains
@@ -72,11 +71,10 @@ def open_trajectory(record_path):
     if it has no trajectory."""
     record_path = Path(record_path)
     record = read_record(record_path)
-    name = record.outputs.get("trajectory")
-    dump = record_path.with_name(name) if name else output_paths(record_path, trajectory=True)["trajectory"]
-    if not name or not dump.is_file():
-        raise UnreadableRecord(f"{record_path}: no trajectory beside it (run the impact again with "
-                               "--trajectory EVERY)")
+    try:
+        dump = dump_beside(record, record_path)
+    except TrajectoryError as error:
+        raise UnreadableRecord(str(error)) from None
     arrays = np.load(record_path.with_name(record.outputs["series"]))
     try:
         reference, triangles, masses = (arrays[key] for key in

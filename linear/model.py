@@ -4,8 +4,8 @@ import sys
 
 from ..lattice import build_disk
 from ..models import Knob, SceneError
-from ..spring_network import LATTICE_ANGLE, LATTICE_SITES, RADIUS, SpringNetworkModel, network_result
-from ..trajectory import TrajectoryError, TrajectorySites
+from ..spring_network import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
+from ..trajectory import TrajectoryError
 
 FORMS = ("verlet", "modes")
 
@@ -76,8 +76,7 @@ class LinearLatticeModel(SpringNetworkModel):
         impact = network_result(scene, disk, result, series, final, settings,
                                 {"wall_sites": "sites", "gap": "d0", "start_height_of_centre": "d0", "modes": "modes"})
         if trajectory is not None:
-            impact.trajectory = TrajectorySites(disk.positions, impact.configuration.triangles, LATTICE_SITES,
-                                                result["frames"], trajectory.every)
+            impact.trajectory = lattice_trajectory(impact, result["frames"], trajectory.every)
         return impact
 
 

@@ -22,8 +22,8 @@ from .errors import ContactNotOverError, InstabilityError, ModelError
 from .lammps_files import THERMAL_MARGIN, gap_for, write_disk_data, write_wall_table
 from .lattice import build_disk
 from .models import Knob
-from .spring_network import LATTICE_ANGLE, LATTICE_SITES, RADIUS, SpringNetworkModel, network_result
-from .trajectory import TrajectorySites, frame_steps
+from .spring_network import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
+from .trajectory import frame_steps
 
 DECK = Path(__file__).resolve().parents[1] / "lammps_inputs" / "impact_A.lmp"
 WALL_FORMS = ("table", "lepton")
@@ -145,9 +145,8 @@ class LatticeModel(SpringNetworkModel):
                 f"model A, v = {scene.impact_velocity} c: contact not over after {scene.max_steps} steps")
         impact = _impact_result(scene, disk, result, series, positions, lammps_version)
         if trajectory is not None:
-            impact.trajectory = TrajectorySites(disk.positions, impact.configuration.triangles, LATTICE_SITES,
-                                                len(frame_steps(result["steps"], trajectory.every)),
-                                                trajectory.every)
+            impact.trajectory = lattice_trajectory(impact, len(frame_steps(result["steps"], trajectory.every)),
+                                                   trajectory.every)
         return impact
 
 

@@ -31,7 +31,7 @@ import numpy as np
 from . import models
 from .strain import triangle_strains
 from .record import RecordError, load_record
-from .trajectory import read_frames
+from .trajectory import dump_beside, read_frames
 
 SUFFIXES = (".gif", ".mp4")
 DEFAULT_FPS = 15
@@ -187,25 +187,13 @@ def chosen_frames(count, max_frames):
     return np.unique(np.round(np.linspace(0, count - 1, max_frames)).astype(int))
 
 
-def trajectory_path(record, record_path):
-    """The dump beside the record; MovieError (saying how to get one) if it has none."""
-    name = record.outputs.get("trajectory")
-    rerun = "rerun its impact with --trajectory EVERY (e.g. --trajectory 200) to write one"
-    if name is None:
-        raise MovieError(f"{record_path}: the record has no trajectory: {rerun}")
-    path = Path(record_path).with_name(name)
-    if not path.is_file():
-        raise MovieError(f"{record_path}: its trajectory {path} is missing: {rerun}")
-    return path
-
-
 def load_frames(record_path, max_frames):
     """ImpactFrames of at most max_frames frames of the record at `record_path`."""
     try:
         record = load_record(record_path)
     except RecordError as error:
         raise MovieError(str(error)) from None
-    dump = trajectory_path(record, record_path)
+    dump = dump_beside(record, record_path)
     series = _series(record, record_path)
     spec = models.get(record.model)
     radius = spec.disk_radius(record.params)

@@ -9,10 +9,10 @@ from . import units as units_
 from .lattice import plastic_measures, triangles
 from .models import Knob, Model
 from .record import Configuration, ImpactResult
+from .trajectory import TrajectorySites
 
 RADIUS = Knob("radius", defaults.LATTICE_RADIUS, "d0", "disk radius (20: 1459 points)", int, minimum=3,
               maximum=400)
-LATTICE_SITES = "the lattice's mass points (triangles: the lattice's own)"
 LATTICE_ANGLE = Knob("lattice_angle", 0.0, "degrees", "lattice turned by this angle (0: a bond along the wall)",
                      minimum=-180, maximum=180)
 
@@ -88,3 +88,11 @@ def network_result(scene, disk, run, series, final_positions, settings, units, v
                "contact_force_fraction": "of the peak force"} | units,
         versions=versions or {},
     )
+
+
+def lattice_trajectory(impact, frames, every):
+    """The TrajectorySites of a network run (model A or L) that wrote `frames` frames every
+    `every` steps: the lattice's sites at rest and its triangles, from the run's ImpactResult."""
+    configuration = impact.configuration
+    return TrajectorySites(configuration.initial, configuration.triangles,
+                           "the lattice's mass points (triangles: the lattice's own)", frames, every)

@@ -14,7 +14,8 @@ is the start (step 0), then every `every` steps, and the last is the step the co
 
 What the sites are (the lattice's mass points, or model B's polar grid of points inside the
 disk) and the rest configuration and triangles a strain analysis needs go into the record's
-.npz (TRAJECTORY_KEYS), from a TrajectorySites the model returns in its ImpactResult.
+.npz (trajectory_reference, trajectory_triangles, trajectory_masses, trajectory_every), from a
+TrajectorySites the model returns in its ImpactResult.
 """
 
 from dataclasses import dataclass
@@ -27,9 +28,7 @@ from .models import SceneError
 COLUMNS = ("id", "type", "x", "y", "z", "vx", "vy", "vz", "v_wallforce")
 WALL_FORCE_COLUMN = "v_wallforce"
 FLOAT_FORMAT = "%.10g"  # LAMMPS' dump_modify format float, the same in every model's dump
-# .npz keys of what a trajectory's sites are (written beside the series when a run has one)
-TRAJECTORY_KEYS = ("trajectory_reference", "trajectory_triangles", "trajectory_masses", "trajectory_every")
-MAX_FRAMES = 100_000  # a run asking for more frames than this writes a dump nobody can read
+RERUN = "rerun its impact with --trajectory EVERY (e.g. --trajectory 200) to write one"
 
 
 class TrajectoryError(SceneError):
@@ -61,6 +60,18 @@ class TrajectorySites:
     frames: int = 0
     every: int = 0
     masses: np.ndarray | None = None
+
+
+def dump_beside(record, record_path):
+    """The dump beside the record (an ImpactRecord) read from `record_path`; TrajectoryError,
+    saying how to get one, if the record has none or its file is missing."""
+    name = record.outputs.get("trajectory")
+    if name is None:
+        raise TrajectoryError(f"{record_path}: the record has no trajectory: {RERUN}")
+    path = Path(record_path).with_name(name)
+    if not path.is_file():
+        raise TrajectoryError(f"{record_path}: its trajectory {path} is missing: {RERUN}")
+    return path
 
 
 def frame_steps(steps, every):
