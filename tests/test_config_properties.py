@@ -2,21 +2,18 @@
 profile is refused, by the schema or by the scene sheet, with a message that names the key;
 a good one is taken. Checked in-process, the way the Snakefile checks a config."""
 
-import copy
 import math
-from pathlib import Path
 
 from hypothesis import HealthCheck, given, settings, strategies as st
 import pytest
 import yaml
 
+from config_checks import ROOT, check_like_the_workflow, set_key
 from diskimpact import workflow_config
 from diskimpact.scene import MIN_VELOCITY, SceneError
-from diskimpact.sheet import build_sheet, fmt
+from diskimpact.sheet import fmt
 from diskimpact.workflow_config import RESERVED_CHARACTERS, ConfigError
 
-ROOT = Path(__file__).resolve().parents[1]
-SCHEMA = workflow_config.load_schema(ROOT / "schemas" / "config.schema.yaml")
 CONFIG = yaml.safe_load((ROOT / "config.yaml").read_text())
 del CONFIG["profiles"]["paper"]   # the quick profile is the one mutated; the paper's is checked elsewhere
 
@@ -25,19 +22,8 @@ EXAMPLES = settings(max_examples=100, deadline=None, derandomize=True, database=
                     suppress_health_check=[HealthCheck.too_slow])
 
 
-def check_like_the_workflow(config):
-    workflow_config.validate(config, SCHEMA)
-    workflow_config.results_folder(config, config["profile"])
-    build_sheet(config["profiles"][config["profile"]])
-
-
 def mutated(path, value):
-    config = copy.deepcopy(CONFIG)
-    target = config
-    for key in path[:-1]:
-        target = target[key]
-    target[path[-1]] = value
-    return config
+    return set_key(CONFIG, path, value)
 
 
 def assert_refused_naming(path, value, *names):

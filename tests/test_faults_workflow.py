@@ -4,7 +4,6 @@ fresh clone reruns nothing it has and changes no committed file; `make reproduce
 killed run."""
 
 import ast
-import copy
 import os
 from pathlib import Path
 import re
@@ -17,17 +16,15 @@ import time
 import pytest
 import yaml
 
+from config_checks import ROOT, SCHEMA, check_like_the_workflow, set_key
 from diskimpact import workflow_config
 from diskimpact.checkout import settle
 from diskimpact.invalid_records import MARKS, mark_path
 from diskimpact.record import load_record
 from diskimpact.scene import MIN_VELOCITY, SceneError
-from diskimpact.sheet import build_sheet
 from diskimpact.stale_lock import is_stale, locked, runs_in
 from diskimpact.workflow_config import ConfigError
 
-ROOT = Path(__file__).resolve().parents[1]
-SCHEMA = workflow_config.load_schema(ROOT / "schemas" / "config.schema.yaml")
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(ROOT)]
 
 
@@ -38,23 +35,6 @@ def snakemake(*args):
 @pytest.fixture(scope="module")
 def config():
     return yaml.safe_load((ROOT / "config.yaml").read_text())
-
-
-def check_like_the_workflow(config):
-    """What the Snakefile does with a config before it builds a path or a job."""
-    workflow_config.validate(config, SCHEMA)
-    workflow_config.results_folder(config, config["profile"])
-    build_sheet(config["profiles"][config["profile"]])
-
-
-def set_key(config, path, value):
-    """A copy of `config` with the value at `path` (keys and list indices) replaced."""
-    changed = copy.deepcopy(config)
-    target = changed
-    for key in path[:-1]:
-        target = target[key]
-    target[path[-1]] = value
-    return changed
 
 
 QUICK = ("profiles", "quick")
@@ -218,7 +198,7 @@ def test_a_deleted_calibration_point_is_made_again_with_the_table(config, tmp_pa
     before = snakemake(*args)
     assert "Nothing to be done" in before.stdout + before.stderr
     sorted((calibration / "points").glob("*.json"))[0].unlink()
-    counts = {rule for rule, _ in scheduled_jobs(snakemake(*args).stdout)}
+    counts = {rule for rule, _ in dry_run_jobs(snakemake(*args).stdout, "reason:")}
     assert {"calibration_point", "calibration_table", "calibration_figures"} <= counts
 
 
@@ -228,14 +208,14 @@ def git(*args, cwd):
     return subprocess.run(["git", *args], cwd=cwd, capture_output=True, text=True, check=True).stdout
 
 
-def scheduled_jobs(dry_run_output):
-    """[(rule, reason)] of every job a dry run lists."""
+def dry_run_jobs(dry_run_output, field):
+    """[(rule, its `field` line)] of every job a dry run lists (field: "reason:", "resources:")."""
     jobs = []
     for line in dry_run_output.splitlines():
         rule = re.match(r"(?:local)?rule (\w+):$", line)
         if rule:
             jobs.append([rule.group(1), ""])
-        elif jobs and line.strip().startswith("reason:"):
+        elif jobs and line.strip().startswith(field):
             jobs[-1][1] = line.strip()
     return [tuple(job) for job in jobs]
 
@@ -301,7 +281,7 @@ def test_a_fresh_clone_reruns_nothing_committed_and_changes_no_committed_file(tm
     run = [sys.executable, "-m", "snakemake"]
     paper = subprocess.run([*run, "-n", "--config", "profile=paper"], cwd=clone, capture_output=True, text=True)
     assert paper.returncode == 0, paper.stdout + paper.stderr
-    jobs = scheduled_jobs(paper.stdout)
+    jobs = dry_run_jobs(paper.stdout, "reason:")
     stale = [job for job in jobs if "Updated input files" in job[1]]
     assert stale == [], stale
     # what does run, runs because something the commit lacks is missing (or reads it)
@@ -366,25 +346,13 @@ def test_make_reproduce_resumes_a_killed_run(tmp_path):
 # The cluster path: the slurm profile plans every rule with a runtime and a memory, and the
 # deck runs under MPI unchanged.
 
-def planned_resources(dry_run_output):
-    """[(rule, resources line)] of every job a dry run lists."""
-    jobs = []
-    for line in dry_run_output.splitlines():
-        rule = re.match(r"(?:local)?rule (\w+):$", line)
-        if rule:
-            jobs.append([rule.group(1), ""])
-        elif jobs and line.strip().startswith("resources:"):
-            jobs[-1][1] = line.strip()
-    return jobs
-
-
 def test_the_slurm_profile_plans_every_rule_with_a_runtime_and_a_memory(tmp_path):
     pytest.importorskip("snakemake_executor_plugin_slurm", reason="pip install -e .[slurm]")
     result = snakemake("--profile", str(ROOT / "profiles" / "slurm"), "-n", "--forceall", "all", "calibrate", "verify",
                        "--config", "profile=quick", f"results={tmp_path}")
     output = result.stdout + result.stderr
     assert result.returncode == 0, output[-3000:]
-    jobs = planned_resources(result.stdout)
+    jobs = dry_run_jobs(result.stdout, "resources:")
     rules = snakemake("--list-rules").stdout.split()
     assert {rule for rule, _ in jobs} == set(rules)
     missing = sorted({rule for rule, resources in jobs if not ("runtime=" in resources and "mem_mb=" in resources)})
