@@ -1,8 +1,8 @@
-"""The static contact law's table (diskimpact.static_contact) -> what the ledger quotes."""
+"""The static contact law's table (diskimpact.static_law) -> what the ledger quotes."""
 
 from collections import defaultdict
 
-from diskimpact.static_contact import GERL_ZIPPELIUS_CONSTANT, HERTZ_CONSTANT
+from diskimpact.static_law import GERL_ZIPPELIUS_CONSTANT, HERTZ_CONSTANT
 
 HERTZ, GERL_ZIPPELIUS = "deviation_hertz", "deviation_gerl_zippelius"
 

@@ -34,6 +34,7 @@ import numpy as np  # noqa: E402
 
 from diskimpact import defaults  # noqa: E402
 from diskimpact.modal import hamiltonian, integrate, modes, rim  # noqa: E402
+from diskimpact.modal.model import MODAL_WALL_DECAY  # noqa: E402
 from diskimpact.record import git_commit, software_versions  # noqa: E402
 
 INTEGRATORS = ("strang", "yoshida4", "rk4")
@@ -82,7 +83,7 @@ def toy_system(mode_count):
     """Model B's modes and wall (the paper's a, V0) with a window wide enough for the bounces."""
     table = modes.select_modes(mode_count, defaults.POISSON_RATIO)
     mass = hamiltonian.disk_mass()
-    wall_decay = defaults.MODAL_WALL_DECAY
+    wall_decay = MODAL_WALL_DECAY
     speed = 1.5 * SPRING_FREQUENCY * DROP  # the window of a faster impact: a margin
     half_width = rim.window_half_width(rim.quasistatic_compression(speed, mass), 0.0, wall_decay)
     return table, hamiltonian.build_system(table, wall_decay, defaults.WALL_STRENGTH_RATIO * wall_decay,

@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from ..errors import ContactNotOverError, InstabilityError
-from ..lammps_files import gap_for
+from ..network.start import gap_for
 from ..trajectory import DumpWriter, box_around
 from .network import spring_energy, stiffness_matrix
 

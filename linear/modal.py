@@ -18,7 +18,7 @@ import math
 import numpy as np
 
 from ..errors import ContactNotOverError, InstabilityError
-from ..lammps_files import gap_for
+from ..network.start import gap_for
 from .dynamics import WALL_CUTOFF
 from .network import stiffness_matrix
 

@@ -2,9 +2,9 @@
 
 import sys
 
-from ..lattice import build_disk
 from ..models import Knob, SceneError
-from ..spring_network import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
+from ..network.lattice import build_disk
+from ..network.model import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
 from ..trajectory import TrajectoryError
 
 FORMS = ("verlet", "modes")
@@ -44,6 +44,14 @@ class LinearLatticeModel(SpringNetworkModel):
             problems.append("wall_sites all (its contact window is the wall's reach)")
         if problems:
             raise SceneError("model L, form modes needs " + "; ".join(problems) + ": use form verlet")
+
+    def press_disk(self, disk, force, wall_decay, wall_strength, scratch):
+        """The linearised network's equilibrium by Newton's method (diskimpact.linear.static)."""
+        from .static import press
+
+        result = press(disk, force, wall_decay, wall_strength)
+        return (result["positions"], result["compression"], result["iterations"], result["residual"],
+                result["wall_force"])
 
     def run(self, scene, verbose=False, trajectory=None):
         """Run one impact; raises InstabilityError or ContactNotOverError (no COR then).

@@ -6,6 +6,11 @@ import math
 from .. import defaults
 from ..models import Knob, Model, SceneError
 
+# The paper's modal disk (Gerl & Zippelius 1999, as Hayakawa & Kuninaka 2001 ran it), in R and R/c.
+MODAL_WALL_DECAY = 500.0            # a R
+MODAL_DT = 5.0e-3                   # R/c
+MODAL_MODES = 437                   # the paper's n <= 30, kR <= 30 box (1189: n, kR <= 50)
+
 # integrator knob value -> the description a record keeps (integrate.STEPPERS builds each)
 INTEGRATORS = {
     "yoshida4": "Yoshida 4th-order composition of Strang splitting (exact free modes, wall kicks)",
@@ -26,10 +31,10 @@ class ModalModel(Model):
     description = "Gerl-Zippelius modal continuum disk (NumPy/SciPy)"
     length_unit = "R"
     time_unit = "R / c"
-    default_dt = defaults.MODAL_DT
-    default_wall_decay = defaults.MODAL_WALL_DECAY
+    default_dt = MODAL_DT
+    default_wall_decay = MODAL_WALL_DECAY
     knobs = (
-        Knob("modes", defaults.MODAL_MODES, "modes",
+        Knob("modes", MODAL_MODES, "modes",
              "437 or 1189: the paper's (n, kR <= 30) or (n, kR <= 50) boxes; another N: the N lowest",
              int, minimum=1, maximum=MAX_MODES),
         Knob("integrator", "yoshida4", "",

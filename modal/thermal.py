@@ -12,9 +12,7 @@ The random numbers come from numpy.random.default_rng(seed).
 
 import numpy as np
 
-from .. import defaults
-
-MODEL_A_POINTS = defaults.MODAL_TEMPERATURE_POINTS  # the R = 20 d0 lattice disk
+MODEL_A_POINTS = 1459  # T0 = m c^2/k_B for model B takes m = M / 1459 (the paper's R = 20 d0 lattice disk)
 
 
 def thermal_energy(temperature, disk_mass, points=MODEL_A_POINTS):

@@ -17,11 +17,10 @@ import argparse
 import json
 import math
 from pathlib import Path
-import shlex
 import sys
 import tempfile
 
-from . import defaults, models, movie
+from . import models, movie
 from .errors import ContactNotOverError, InstabilityError, ModelError
 from .impact import run_impact
 from .record import output_paths
@@ -57,11 +56,23 @@ def build_parser():
     sweep.add_argument("--out", required=True,
                        help="record path with {seed} in it, e.g. runs/v0.1_s{seed}.json")
 
-    prepare = commands.add_parser("prepare", help="write the model A data file and wall table for the deck")
-    prepare.add_argument("--radius", type=int, default=defaults.LATTICE_RADIUS, help="disk radius in d0")
-    prepare.add_argument("--wall-decay", type=float, default=defaults.LATTICE_WALL_DECAY, help="a in 1/d0")
-    prepare.add_argument("--table-points", type=int, default=defaults.WALL_TABLE_POINTS)
+    press = commands.add_parser("press", help="the static contact law: h(F) of the disk pressed onto the wall")
+    press.add_argument("--model", required=True, help="a model with a static contact law: "
+                       + ", ".join(m.name for m in models.all_models() if m.presses))
+    press.add_argument("--wall-decay", type=float, default=None,
+                       help="wall decay rate a in 1/(model length unit) (default: the paper's)")
+    press.add_argument("--loads", type=float, nargs=3, metavar=("FIRST", "LAST", "COUNT"), default=(1e-4, 1e-2, 9),
+                       help="F/(Y R), log-spaced (default 1e-4 1e-2 9)")
+    press.add_argument("--out", type=Path, required=True, help="CSV to write (a .json with its provenance beside it)")
+    _add_knob_arguments(press)
+
+    decks = [m.name for m in models.all_models() if m.prepares]
+    prepare = commands.add_parser("prepare", help="write the files a model's LAMMPS deck reads, to run it with plain lmp")
+    prepare.add_argument("--model", default=decks[0], help=f"a model with a deck: {', '.join(decks)} (default {decks[0]})")
+    prepare.add_argument("--wall-decay", type=float, default=None,
+                         help="wall decay rate a in 1/(model length unit) (default: the paper's)")
     prepare.add_argument("--dir", type=Path, required=True, help="folder to write into")
+    _add_knob_arguments(prepare)
 
     _add_movie_arguments(commands.add_parser(
         "movie", help="draw a record's trajectory (an impact run with --trajectory) as a GIF or MP4"))
@@ -108,6 +119,10 @@ def _add_scene_arguments(parser):
                         help="write every site every EVERY steps (a multiple of 20) and at the end to "
                              "FILE.dump beside the record: a LAMMPS dump that OVITO opens and MDAnalysis "
                              "reads (off by default)")
+    _add_knob_arguments(parser)
+
+
+def _add_knob_arguments(parser):
     knobs = parser.add_argument_group("model knobs (only those of the chosen model are accepted)")
     for knob in models.all_knobs().values():
         kind = knob.type
@@ -195,6 +210,8 @@ def main(argv=None):
             return _sweep(args)
         if args.command == "movie":
             return _movie(args)
+        if args.command == "press":
+            return _press(args)
         return _prepare(args)
     except SceneError as error:
         print(f"diskimpact: error: {_one_line(error)}", file=sys.stderr)
@@ -253,25 +270,62 @@ def _movie(args):
     return 0
 
 
-def _prepare(args):
-    from .lammps_driver import MODEL
-    from .lammps_files import write_disk_data, write_wall_table
-    from .lattice import build_disk
+def _press(args):
+    from . import static_law
 
-    Scene(model=MODEL.name, impact_velocity=0.1, radius=args.radius, wall_decay=args.wall_decay,
-          table_points=args.table_points)  # validates the numbers
-    data = args.dir / f"disk_R{args.radius}.data"
-    table = args.dir / "wall.table"
-    _check_writable("--dir", [data, table])
+    model = models.get(args.model)
+    if not model.presses:
+        raise SceneError(f"model {model.name} has no static contact law (those that have: "
+                         f"{', '.join(m.name for m in models.all_models() if m.presses)})")
+    settings = _knob_settings(args, model)
+    wall_decay = model.default_wall_decay if args.wall_decay is None else args.wall_decay
+    Scene(model=model.name, impact_velocity=0.1, wall_decay=wall_decay, **settings)  # checks knobs and wall
+    settings["wall_decay"] = float(wall_decay)
+    count = args.loads[2]
+    if count != int(count):
+        raise SceneError(f"--loads: the count must be a whole number, got {count:g}")
+    try:
+        loads = static_law.log_spaced(*args.loads)
+    except ValueError as error:
+        raise SceneError(str(error)) from None
+    if args.out.suffix != ".csv":
+        raise SceneError(f"--out must be a file path ending in .csv, got {args.out}")
+    _check_writable("--out", [args.out, args.out.with_suffix(".json")])
+
+    def progress(row):
+        print(f"model {row['model']}: F/(YR) = {row['load']:.3g}, h/R = {row['compression']:.5g} "
+              f"(Hertz {row['deviation_hertz']:+.1%}, GZ {row['deviation_gerl_zippelius']:+.1%}), "
+              f"{row['seconds']:.1f} s", file=sys.stderr)
+
+    rows = static_law.measure(model, settings, loads, progress=progress)
+    static_law.write_law(args.out, model, settings, loads, rows)
+    return 0
+
+
+def _knob_settings(args, model):
+    """{knob: value} of `model` from the knob flags (defaults where not given); SceneError for a
+    flag of another model's knob."""
+    given = {name[len("knob_"):]: value for name, value in vars(args).items()
+             if name.startswith("knob_") and value is not None}
+    own = {knob.name for knob in model.knobs}
+    stray = sorted(set(given) - own)
+    if stray:
+        raise SceneError(f"model {model.name} has no setting {stray[0]!r} (its knobs: {', '.join(sorted(own)) or 'none'})")
+    return {knob.name: given.get(knob.name, knob.default) for knob in model.knobs}
+
+
+def _prepare(args):
+    model = models.get(args.model)
+    if not model.prepares:
+        raise SceneError(f"model {model.name} has no LAMMPS deck to prepare files for")
+    settings = _knob_settings(args, model)
+    wall_decay = model.default_wall_decay if args.wall_decay is None else args.wall_decay
+    Scene(model=model.name, impact_velocity=0.1, wall_decay=wall_decay, **settings)  # validates the numbers
+    settings["wall_decay"] = float(wall_decay)
+    _check_writable("--dir", model.prepared_files(settings, args.dir))
     args.dir.mkdir(parents=True, exist_ok=True)
-    disk = build_disk(args.radius)
-    write_disk_data(data, disk)
-    write_wall_table(table, args.wall_decay, defaults.WALL_STRENGTH_RATIO * args.wall_decay,
-                     args.table_points)
-    print(f"wrote {data} ({disk.n_points} points, {len(disk.bonds)} bonds) and {table}")
-    print(f"run: lmp -in lammps_inputs/impact_A.lmp -var datafile {_deck_argument(data)} "
-          f"-var tablefile {_deck_argument(table)} -var a {args.wall_decay!r} -var ntable {args.table_points} "
-          "-var v 0.1")
+    for line in model.prepare(settings, args.dir):
+        print(line)
     return 0
 
 
@@ -300,14 +354,6 @@ def _check_writable(option, paths):
         except OSError as error:
             raise SceneError(f"{option} {path}: cannot write in {folder} ({error.strerror or error})") from None
         checked.add(folder)
-
-
-def _deck_argument(path):
-    """`path` as a shell word that the deck reads as one file name (quoted twice if it has a space)."""
-    from .lammps_driver import deck_word
-
-    text = str(path)
-    return shlex.quote(deck_word(text) if any(c.isspace() or c == '"' for c in text) else text)
 
 
 if __name__ == "__main__":

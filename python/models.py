@@ -22,7 +22,7 @@ class SceneError(ValueError):
 # name -> "module:attribute" of the model object; imported on first use, so that asking the
 # registry does not load LAMMPS or build mode tables.
 BUILTIN = {
-    "A": "diskimpact.lammps_driver:MODEL",
+    "A": "diskimpact.model_a.model:MODEL",
     "B": "diskimpact.modal.model:MODEL",
     "L": "diskimpact.linear.model:MODEL",
 }
@@ -83,6 +83,7 @@ class Model:
     size_knob           the knob that sets the resolution (radius, modes) or None
     size_quantity       what that knob measures, for summary keys ("mode_count")
     inputs              files (relative to the project root) whose edit invalidates its runs
+    press_inputs        the same for its static contact law (Model.press), if it has one
     wall_decay_limits   (lowest, highest) wall decay a (1/length_unit) a scene may ask for,
                         or None for any a > 0
 
@@ -100,6 +101,7 @@ class Model:
     size_knob = None
     size_quantity = None
     inputs = ()
+    press_inputs = ()
     wall_decay_limits = None
 
     def knob(self, name):
@@ -181,6 +183,36 @@ class Model:
         """(count, unit) of the work per time step of a run: steps x count is its cost in the
         calibration (points for a lattice, modes for a modal model). Default: (1, 'steps')."""
         return 1, "steps"
+
+    def press(self, settings, loads):
+        """The static contact law: the disk pressed quasi-statically onto the wall by each load
+        F/(Y R) of `loads`. settings: the model's knobs and wall_decay. An iterator of one dict per
+        load, in order, with the compression h/R, the model's settings and its own measures
+        (diskimpact.static_law names the columns). A model without one leaves this alone."""
+        raise NotImplementedError(f"model {self.name} has no static contact law")
+
+    def press_provenance(self):
+        """What the static law's provenance records of this model's own rule (a deck's checksum...)."""
+        return {}
+
+    def prepared_files(self, settings, folder):
+        """The files `prepare` writes into `folder` for a model run by a deck of its own."""
+        raise NotImplementedError(f"model {self.name} has no deck")
+
+    def prepare(self, settings, folder):
+        """Write the files the model's deck reads for `settings` (its knobs and wall_decay) into
+        `folder`; return the lines that say what was written and how to run the deck."""
+        raise NotImplementedError(f"model {self.name} has no deck")
+
+    @property
+    def prepares(self):
+        """Whether this model has a deck that `diskimpact prepare` writes files for."""
+        return type(self).prepare is not Model.prepare
+
+    @property
+    def presses(self):
+        """Whether this model has a static contact law (overrides press)."""
+        return type(self).press is not Model.press
 
     def plastic(self, results):
         """Whether a run's own results show plastic deformation; None for a model that cannot

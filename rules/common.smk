@@ -76,7 +76,6 @@ def run_args(wildcards):
     return SHEET.get(wildcards.study, wildcards.name).cli_args(CALIBRATION_TABLE)
 
 
-STATIC_DECK = Path("lammps_inputs/static_A.lmp")
 # A clean checkout's committed results get one file time, so that the order git wrote them in
 # does not make a committed output look stale (diskimpact.checkout).
 settle([OUT], runs=f"{OUT}/runs")

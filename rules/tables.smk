@@ -101,21 +101,22 @@ rule a_vs_b_table:
         "{ANALYSIS} table {output:q} {input:q} 2> {log:q}"
 
 
-# The static contact law (figure 2's static panels): one job per lattice model and radius.
+# The static contact law (figure 2's static panels): one job per model (one that presses) and radius.
 STATIC = PROFILE["static_contact"]
+PRESSING_MODELS = [model.name for model in models.all_models() if model.presses]
 STATIC_RUNS = [f"{OUT}/static/{entry['model']}_R{radius}.csv" for entry in STATIC["models"] for radius in entry["radius"]]
 
 
 rule static_contact_run:
     input:
-        lambda wc: [str(STATIC_DECK)] if wc.model == "A" else [],
+        lambda wc: list(models.get(wc.model).press_inputs),
     output:
         csv=f"{OUT}/static/{{model}}_R{{radius}}.csv",
         json=f"{OUT}/static/{{model}}_R{{radius}}.json",
     log:
         f"{OUT}/logs/static/{{model}}_R{{radius}}.log",
     wildcard_constraints:
-        model="A|L",
+        model="|".join(PRESSING_MODELS),
         radius=r"[0-9]+",
     params:
         loads=" ".join(repr(x) for x in STATIC["loads"]),
@@ -124,7 +125,7 @@ rule static_contact_run:
         runtime=60,
         mem_mb=4000,
     shell:
-        "{PYTHON} -m diskimpact.static_contact --model {wildcards.model} --radius {wildcards.radius} "
+        "{DISKIMPACT} press --model {wildcards.model} --radius {wildcards.radius} "
         "--loads {params.loads} --out {output.csv:q} 2> {log:q}"
 
 

@@ -6,8 +6,10 @@ import re
 import pytest
 
 from diskimpact import defaults, units
-from diskimpact.lammps_driver import DECK, MODEL
-from diskimpact.lammps_files import THERMAL_MARGIN
+from diskimpact.model_a.files import WALL_TABLE_POINTS
+from diskimpact.model_a.model import DECK, MODEL
+from diskimpact.network.model import LATTICE_DT, LATTICE_RADIUS, LATTICE_WALL_DECAY
+from diskimpact.network.start import THERMAL_MARGIN
 from diskimpact.scene import SHARED_FIELDS
 
 
@@ -21,9 +23,9 @@ def deck_defaults():
 
 
 @pytest.mark.parametrize("variable, value", [
-    ("dt", defaults.LATTICE_DT),
-    ("a", defaults.LATTICE_WALL_DECAY),
-    ("ntable", defaults.WALL_TABLE_POINTS),
+    ("dt", LATTICE_DT),
+    ("a", LATTICE_WALL_DECAY),
+    ("ntable", WALL_TABLE_POINTS),
     ("eps", defaults.GAP_TOLERANCE),
     ("margin", THERMAL_MARGIN),
     ("every", SHARED_FIELDS["sample_every"][0]),
@@ -39,11 +41,11 @@ def test_deck_wall_strength_and_springs_are_the_python_ones():
     deck = DECK.read_text()
     assert deck_defaults()["V0"] == "$(v_a/2)" and defaults.WALL_STRENGTH_RATIO == 0.5
     assert re.search(rf"bond_coeff\s+1\s+{units.LAMMPS_BOND_K}\s+1.0", deck)
-    assert deck_defaults()["datafile"].endswith(f"disk_R{defaults.LATTICE_RADIUS}.data")
+    assert deck_defaults()["datafile"].endswith(f"disk_R{LATTICE_RADIUS}.data")
     assert deck_defaults()["wall"] == MODEL.knob("wall_form").default
 
 
 def test_model_a_defaults_are_the_registry_ones():
-    assert MODEL.default_dt == defaults.LATTICE_DT
-    assert MODEL.knob("table_points").default == defaults.WALL_TABLE_POINTS
-    assert MODEL.knob("radius").default == defaults.LATTICE_RADIUS
+    assert MODEL.default_dt == LATTICE_DT
+    assert MODEL.knob("table_points").default == WALL_TABLE_POINTS
+    assert MODEL.knob("radius").default == LATTICE_RADIUS

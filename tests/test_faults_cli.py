@@ -16,7 +16,7 @@ import pytest
 
 from diskimpact import models
 from diskimpact.cli import main
-from diskimpact.lammps_driver import DECK
+from diskimpact.model_a.model import DECK
 from diskimpact.scene import SHARED_FIELDS, Scene, SceneError
 
 CLI = Path(sys.prefix) / "bin" / "diskimpact"
@@ -275,7 +275,7 @@ def test_model_b_velocity_limit_is_where_the_hertz_estimate_ends():
 
 
 def test_a_wall_table_that_does_not_fit_in_floating_point_is_not_written(tmp_path):
-    from diskimpact.lammps_files import write_wall_table
+    from diskimpact.model_a.files import write_wall_table
 
     with pytest.raises(ValueError, match="floating point"):
         write_wall_table(tmp_path / "wall.table", 1e300, 5e299)
@@ -336,7 +336,7 @@ def test_a_run_out_of_steps_writes_nothing_and_keeps_the_old_record(model, knobs
 def test_a_lammps_error_that_is_no_instability_is_one_line_with_status_1(tmp_path, monkeypatch, capsys):
     deck = tmp_path / "broken.lmp"
     deck.write_text(DECK.read_text().replace("fix             flat all enforce2d", "fix flat all no_such_style"))
-    monkeypatch.setattr("diskimpact.lammps_driver.DECK", deck)
+    monkeypatch.setattr("diskimpact.model_a.model.DECK", deck)
     assert main(["impact", *FAST_A, "--out", str(tmp_path / "a.json")]) == 1
     line = _one_error_line(capsys.readouterr(), "diskimpact: run failed, no COR reported: model A: LAMMPS stopped:")
     assert "no_such_style" in line
@@ -394,7 +394,7 @@ def stubbed_runs(monkeypatch):
         raise WouldRun
 
     monkeypatch.setattr("diskimpact.cli.run_impact", would_run)
-    monkeypatch.setattr("diskimpact.lattice.build_disk", would_run)
+    monkeypatch.setattr("diskimpact.network.lattice.build_disk", would_run)
 
 
 ANY_VALUE = st.one_of(

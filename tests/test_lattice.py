@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from diskimpact.lattice import (SITE_AREA, build_disk, plastic_measures, signed_areas, spring_energy,
+from diskimpact.network.lattice import (SITE_AREA, build_disk, plastic_measures, signed_areas, spring_energy,
                                 triangles)
 from diskimpact.units import LATTICE_POISSON, LATTICE_YOUNG
 

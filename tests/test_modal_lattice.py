@@ -13,7 +13,7 @@ import pytest
 import scipy.sparse as sparse
 from scipy.sparse.linalg import eigsh
 
-from diskimpact.lattice import build_disk
+from diskimpact.network.lattice import build_disk
 from diskimpact.modal import modes
 
 RADIUS = 20

@@ -9,9 +9,10 @@ import pytest
 
 from diskimpact.errors import ContactNotOverError, InstabilityError
 from diskimpact.impact import run_impact
-from diskimpact.lammps_driver import DECK, deck_variables, lammps_class
-from diskimpact.lammps_files import write_disk_data, write_wall_table
-from diskimpact.lattice import build_disk
+from diskimpact.model_a.deck import deck_variables, lammps_class
+from diskimpact.model_a.model import DECK
+from diskimpact.model_a.files import write_disk_data, write_wall_table
+from diskimpact.network.lattice import build_disk
 
 LMP = Path(sys.prefix) / "bin" / "lmp"
 

@@ -9,7 +9,7 @@ from diskimpact import models
 from diskimpact.cli import main
 from diskimpact.errors import InstabilityError
 from diskimpact.impact import run_impact
-from diskimpact.lattice import build_disk, spring_energy
+from diskimpact.network.lattice import build_disk, spring_energy
 from diskimpact.linear.dynamics import thermal_velocities
 from diskimpact.linear.network import stiffness_matrix
 from diskimpact.record import load_record
@@ -163,12 +163,11 @@ def test_the_static_contact_of_the_linear_lattice_balances_the_load_and_is_linea
 
 def test_static_contact_law_models_a_and_l_agree_at_small_loads(tmp_path):
     """LAMMPS minimize on the nonlinear springs against Newton on the linear ones."""
-    from diskimpact.static_contact import main as static_main
     from diskimpact.analysis.tables import read_csv
 
     for model in ("A", "L"):
-        static_main(["--model", model, "--radius", "8", "--loads", "1e-4", "1e-2", "2",
-                     "--out", str(tmp_path / f"{model}.csv")])
+        assert main(["press", "--model", model, "--radius", "8", "--loads", "1e-4", "1e-2", "2",
+                     "--out", str(tmp_path / f"{model}.csv")]) == 0
     a, l = (read_csv(tmp_path / f"{m}.csv") for m in ("A", "L"))
     assert [r["load"] for r in a] == [r["load"] for r in l] == pytest.approx([1e-4, 1e-2])
     assert a[0]["compression"] == pytest.approx(l[0]["compression"], rel=1e-3)      # strain 1e-4: linear
@@ -183,12 +182,11 @@ def test_static_contact_law_models_a_and_l_agree_at_small_loads(tmp_path):
 def test_static_contact_of_model_a_runs_with_spaces_in_its_paths(tmp_path, monkeypatch):
     import tempfile
 
-    from diskimpact.static_contact import main as static_main
 
     scratch = tmp_path / "t mp"
     scratch.mkdir()
     monkeypatch.setattr(tempfile, "tempdir", str(scratch))
     out = tmp_path / "my runs" / "A.csv"
-    static_main(["--model", "A", "--radius", "6", "--loads", "1e-3", "1e-3", "1", "--out", str(out)])
+    assert main(["press", "--model", "A", "--radius", "6", "--loads", "1e-3", "1e-3", "1", "--out", str(out)]) == 0
     assert out.exists() and out.with_suffix(".json").exists()
     assert list(scratch.iterdir()) == []            # the scratch folder went with the run

@@ -14,7 +14,7 @@ from diskimpact import units
 from diskimpact.strain import edge_strains, triangle_edges, triangle_strains
 from diskimpact.analysis.trajectory import COLUMNS, RINGS, trajectory_table
 from diskimpact.cli import main
-from diskimpact.lattice import build_disk, triangles
+from diskimpact.network.lattice import build_disk, triangles
 from diskimpact.record import load_record
 from diskimpact.trajectory import COLUMNS as DUMP_COLUMNS, frame_steps, read_frames
 

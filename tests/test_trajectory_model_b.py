@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from diskimpact import defaults
+from diskimpact.modal.model import MODAL_DT
 from diskimpact.cli import main
 from diskimpact.modal import hamiltonian, impact, integrate, modes, sites
 from diskimpact.trajectory import COLUMNS, TrajectoryRequest, frame_steps, read_frames
@@ -133,7 +134,7 @@ def test_first_and_last_frame_carry_the_runs_kinetic_energy(tmp_path, table):
     start = hamiltonian.State(height, -VELOCITY * system.mass, np.zeros(len(table)), np.zeros(len(table)))
     grid = sites.polar_grid(table)
     frames = sites.SiteFrames(tmp_path / "run.dump", grid, system, start)
-    run = integrate.run_impact_dynamics(system, start, defaults.MODAL_DT, stop, sample_every=20,
+    run = integrate.run_impact_dynamics(system, start, MODAL_DT, stop, sample_every=20,
                                         observers=(integrate.Every(EVERY, (frames.observe,)).observe,))
     frames.close()
     steps, table_of_frames = read_frames(tmp_path / "run.dump")

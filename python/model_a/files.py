@@ -1,12 +1,16 @@
 """Files the model A deck reads: the disk as a LAMMPS data file, and the wall potential table."""
 
-import math
 from pathlib import Path
+import shlex
 
 import numpy as np
 
-from . import defaults
-from .record import write_lammps_data
+from .. import defaults
+from ..record import write_lammps_data
+from .deck import deck_word
+
+WALL_TABLE_POINTS = 8001            # linear table on [0, WALL_TABLE_RANGE] d0 (see write_wall_table)
+WALL_TABLE_RANGE = 1.0              # d0; also the wall cutoff
 
 
 def write_disk_data(path, disk):
@@ -27,7 +31,7 @@ def wall_table_keyword(wall_decay, wall_strength):
 
 
 def write_wall_table(path, wall_decay, wall_strength,
-                     points=defaults.WALL_TABLE_POINTS, cutoff=defaults.WALL_TABLE_RANGE):
+                     points=WALL_TABLE_POINTS, cutoff=WALL_TABLE_RANGE):
     """Write V0 exp(-a r) and its force a V0 exp(-a r) on `points` distances r in [0, cutoff] d0.
 
     LAMMPS shifts the energy to zero at the cutoff; at a = 100/d0 the shift is V0 e^-100.
@@ -56,11 +60,22 @@ def write_wall_table(path, wall_decay, wall_strength,
     Path(path).write_text("\n".join(header + rows) + "\n")
 
 
-THERMAL_MARGIN = 3.0  # d0 per sqrt(T/T0); a rim point's thermal dips reach about 2 sqrt(T) d0
+def prepare(settings, data, table):
+    """Write the disk of `settings` (radius, lattice_angle, wall_decay, table_points) to `data` and
+    its wall to `table`; the lines that say so and how to run the deck on them with plain lmp."""
+    from ..network.lattice import build_disk
+
+    disk = build_disk(settings["radius"], float(settings["lattice_angle"]))
+    write_disk_data(data, disk)
+    wall_decay = settings["wall_decay"]
+    write_wall_table(table, wall_decay, defaults.WALL_STRENGTH_RATIO * wall_decay, settings["table_points"])
+    return [f"wrote {data} ({disk.n_points} points, {len(disk.bonds)} bonds) and {table}",
+            f"run: lmp -in lammps_inputs/impact_A.lmp -var datafile {_deck_argument(data)} "
+            f"-var tablefile {_deck_argument(table)} -var a {wall_decay!r} -var ntable {settings['table_points']} "
+            "-var v 0.1"]
 
 
-def gap_for(impact_velocity, wall_decay, wall_strength, tolerance, temperature=0.0):
-    """Start gap g (d0): V0 exp(-a g) = tolerance * m v^2 / 2 per mass point (m = 1), plus
-    THERMAL_MARGIN sqrt(T) so that no thermal excursion reaches the wall before the impact."""
-    return (math.log(wall_strength / (tolerance * 0.5 * impact_velocity**2)) / wall_decay
-            + THERMAL_MARGIN * math.sqrt(temperature))
+def _deck_argument(path):
+    """`path` as a shell word that the deck reads as one file name (quoted twice if it has a space)."""
+    text = str(path)
+    return shlex.quote(deck_word(text) if any(c.isspace() or c == '"' for c in text) else text)

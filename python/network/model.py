@@ -4,14 +4,19 @@ from the time series it sampled, in lattice units (m = kappa = d0 = 1)."""
 
 import numpy as np
 
-from . import contact, defaults
-from . import units as units_
+from .. import contact
+from .. import units as units_
+from ..models import Knob, Model
+from ..record import Configuration, ImpactResult
+from ..trajectory import TrajectorySites
 from .lattice import plastic_measures, triangles
-from .models import Knob, Model
-from .record import Configuration, ImpactResult
-from .trajectory import TrajectorySites
 
-RADIUS = Knob("radius", defaults.LATTICE_RADIUS, "d0", "disk radius (20: 1459 points)", int, minimum=3,
+# The paper's lattice disk (Hayakawa & Kuninaka 2001), in lattice units.
+LATTICE_RADIUS = 20                 # d0; 1459 mass points
+LATTICE_WALL_DECAY = 100.0          # a, 1/d0
+LATTICE_DT = 1.6e-3                 # sqrt(m/kappa); the paper used RK4, models A and L velocity Verlet
+
+RADIUS = Knob("radius", LATTICE_RADIUS, "d0", "disk radius (20: 1459 points)", int, minimum=3,
               maximum=400)
 LATTICE_ANGLE = Knob("lattice_angle", 0.0, "degrees", "lattice turned by this angle (0: a bond along the wall)",
                      minimum=-180, maximum=180)
@@ -23,8 +28,8 @@ class SpringNetworkModel(Model):
 
     length_unit = "d0"
     time_unit = "sqrt(m / kappa)"
-    default_dt = defaults.LATTICE_DT
-    default_wall_decay = defaults.LATTICE_WALL_DECAY
+    default_dt = LATTICE_DT
+    default_wall_decay = LATTICE_WALL_DECAY
     size_knob = "radius"
     size_quantity = "radius"
     # The wall is cut off 1 d0 above it (the table's range): a >= 10 / d0 keeps the cut below
@@ -48,6 +53,22 @@ class SpringNetworkModel(Model):
 
     def work(self, record):
         return record.settings["n_points"], "point-steps"
+
+    def press(self, settings, loads):
+        """The static contact law of the network (diskimpact.network.press) with this model's solver."""
+        from .press import pressings
+
+        return pressings(self.press_disk, settings, loads)
+
+    def press_provenance(self):
+        from .press import CONTACT_SHARE
+
+        return {"deck_sha256": None, "contact_share": CONTACT_SHARE}
+
+    def press_disk(self, disk, force, wall_decay, wall_strength, scratch):
+        """(positions, h (d0), iterations, residual (kappa d0), wall force) of `disk` in equilibrium
+        under the total load `force` (kappa d0); each network model solves it its own way."""
+        raise NotImplementedError
 
 
 def network_result(scene, disk, run, series, final_positions, settings, units, versions=None):

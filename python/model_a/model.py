@@ -6,93 +6,27 @@ in-process through the `lammps` Python module (the same deck a person runs with 
 """
 
 import atexit
-import ctypes
 import functools
 import hashlib
 import importlib.metadata
 from pathlib import Path
 import shutil
-import sys
 import tempfile
 
 import numpy as np
 
-from . import defaults
-from .errors import ContactNotOverError, InstabilityError, ModelError
-from .lammps_files import THERMAL_MARGIN, gap_for, write_disk_data, write_wall_table
-from .lattice import build_disk
-from .models import Knob
-from .spring_network import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
-from .trajectory import frame_steps
+from ..errors import ContactNotOverError
+from ..models import Knob
+from ..network.lattice import build_disk
+from ..network.model import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
+from ..network.start import gap_for
+from ..trajectory import frame_steps
+from .deck import deck_variables, run_deck
+from .files import WALL_TABLE_POINTS, write_disk_data, write_wall_table
 
-DECK = Path(__file__).resolve().parents[1] / "lammps_inputs" / "impact_A.lmp"
+DECK = Path(__file__).resolve().parents[2] / "lammps_inputs" / "impact_A.lmp"
 WALL_FORMS = ("table", "lepton")
 SERIES_COLUMNS = ("step", "time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift")
-# LAMMPS errors that mean the dynamics failed rather than the input.
-INSTABILITY_MARKERS = ("inside fix wall", "Lost atoms", "Out of range", "halt condition",
-                       "Bond atoms", "Non-numeric")
-
-_lammps_class = None
-
-
-def lammps_class():
-    """The `lammps` class, loaded once with the mpich wheel's libmpi preloaded.
-
-    The wheel's liblammps.so needs libmpi.so.12 from <venv>/lib, which the loader does not
-    search; loading it first with RTLD_GLOBAL satisfies the dependency.
-    """
-    global _lammps_class
-    if _lammps_class is None:
-        libmpi = Path(sys.prefix) / "lib" / "libmpi.so.12"
-        if libmpi.exists():
-            ctypes.CDLL(str(libmpi), mode=ctypes.RTLD_GLOBAL)
-        from lammps import lammps
-
-        _lammps_class = lammps
-    return _lammps_class
-
-
-def deck_variables(scene, datafile, tablefile, out_prefix, trajectory=None):
-    """The -var settings that make the deck run `scene`, its outputs named out_prefix.series.txt,
-    .result.txt and .final.data; every file name quoted (deck_word), so a space in it is safe.
-    trajectory: a diskimpact.trajectory.TrajectoryRequest (the dump's interval and file) or None."""
-    out_prefix = str(out_prefix)
-    dump = {} if trajectory is None else {"trajectory": str(trajectory.every),
-                                          "trajectoryfile": deck_word(trajectory.path)}
-    return dump | {
-        "v": repr(float(scene.impact_velocity)),
-        "T": repr(float(scene.temperature)),
-        "seed": str(scene.seed),
-        "dt": repr(float(scene.dt)),
-        "a": repr(float(scene.wall_decay)),
-        "V0": repr(float(scene.wall_strength)),
-        "wall": scene.wall_form,
-        "ntable": str(scene.table_points),
-        "datafile": deck_word(datafile),
-        "tablefile": deck_word(tablefile),
-        "eps": repr(float(scene.gap_tolerance)),
-        "margin": repr(THERMAL_MARGIN),
-        "every": str(scene.sample_every),
-        "maxsteps": str(scene.max_steps),
-        "driftmax": repr(float(scene.energy_drift_bound)),
-        "seriesfile": deck_word(out_prefix + ".series.txt"),
-        "resultfile": deck_word(out_prefix + ".result.txt"),
-        "finaldata": deck_word(out_prefix + ".final.data"),
-        "standalone": "0",
-    }
-
-
-def deck_word(path):
-    """`path` as one word of a LAMMPS command, whatever spaces it holds.
-
-    LAMMPS substitutes ${name} before it splits a line into words and keeps a quoted word
-    whole, but it substitutes nothing inside quotes: so the quotes go into the value, and the
-    deck writes plain `read_data ${datafile}`. Triple quotes for a name with a double quote.
-    """
-    text = str(path)
-    if '"""' in text:
-        raise ValueError(f"a file name the LAMMPS deck reads cannot hold three double quotes: {text!r}")
-    return f'"""{text}"""' if '"' in text else f'"{text}"'
 
 
 class LatticeModel(SpringNetworkModel):
@@ -105,7 +39,7 @@ class LatticeModel(SpringNetworkModel):
         RADIUS,
         Knob("wall_form", "table", "", "fix wall/table or the exact exponential (lepton)", str,
              choices=WALL_FORMS),
-        Knob("table_points", defaults.WALL_TABLE_POINTS, "points", "linear wall table on [0, 1] d0", int,
+        Knob("table_points", WALL_TABLE_POINTS, "points", "linear wall table on [0, 1] d0", int,
              minimum=10, maximum=10**7),
         LATTICE_ANGLE,
     )
@@ -124,6 +58,27 @@ class LatticeModel(SpringNetworkModel):
     def calibration_distance(self, calibrated, params):
         return params["radius"] - calibrated["radius"]
 
+    press_inputs = ("lammps_inputs/static_A.lmp",)
+
+    def prepared_files(self, settings, folder):
+        return [Path(folder) / f"disk_R{settings['radius']}.data", Path(folder) / "wall.table"]
+
+    def prepare(self, settings, folder):
+        from .files import prepare
+
+        return prepare(settings, *self.prepared_files(settings, folder))
+
+    def press_provenance(self):
+        from .press import STATIC_DECK
+
+        return super().press_provenance() | {"deck_sha256": hashlib.sha256(STATIC_DECK.read_bytes()).hexdigest()}
+
+    def press_disk(self, disk, force, wall_decay, wall_strength, scratch):
+        """Nonlinear springs relaxed by LAMMPS minimize (lammps_inputs/static_A.lmp)."""
+        from .press import press_disk
+
+        return press_disk(disk, force, wall_decay, wall_strength, scratch)
+
     def plastic(self, results):
         """Inverted lattice triangles: a point went through the opposite bond."""
         return results["inverted_triangles"] > 0
@@ -136,8 +91,9 @@ class LatticeModel(SpringNetworkModel):
         with tempfile.TemporaryDirectory(prefix="diskimpact-A-") as scratch:
             work = Path(scratch)
             prefix = work / "impact"
-            positions, lammps_version = _run_deck(scene, datafile, tablefile, prefix, work / "log.lammps",
-                                                  verbose, trajectory)
+            variables = deck_variables(scene, datafile, tablefile, prefix, trajectory)
+            positions, lammps_version = run_deck(DECK, variables, work / "log.lammps", verbose,
+                                                 scene.impact_velocity)
             result = _read_result(work / "impact.result.txt")
             series = _read_series(work / "impact.series.txt")
         if result["contact_over"] != 1:
@@ -176,27 +132,6 @@ def _input_folder():
     folder = Path(tempfile.mkdtemp(prefix="diskimpact-A-inputs-"))
     atexit.register(shutil.rmtree, folder, ignore_errors=True)
     return folder
-
-
-def _run_deck(scene, datafile, tablefile, prefix, log, verbose, trajectory=None):
-    lammps = lammps_class()
-    args = ["-nocite", "-log", str(log), "-screen", "/dev/stderr" if verbose else "none"]
-    for name, value in deck_variables(scene, datafile, tablefile, prefix, trajectory).items():
-        args += ["-var", name, value]
-    lmp = lammps(cmdargs=args)
-    try:
-        lmp.file(str(DECK))
-        ids = lmp.numpy.extract_atom("id").copy()
-        x = lmp.numpy.extract_atom("x")[:, :2].copy()
-        version = lmp.version()
-    except Exception as error:  # the lammps module raises a bare Exception
-        message = " ".join(str(error).split())  # LAMMPS' two lines (error, where to read more) as one
-        if any(marker.lower() in message.lower() for marker in INSTABILITY_MARKERS):
-            raise InstabilityError(f"model A, v = {scene.impact_velocity} c: {message}") from None
-        raise ModelError(f"model A: LAMMPS stopped: {message}") from None
-    finally:
-        lmp.close()
-    return x[np.argsort(ids)], version
 
 
 def _read_result(path):
