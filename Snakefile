@@ -8,17 +8,16 @@
 #   snakemake -j2 verify --config profile=paper   # rerun 5 % at the paper's settings, check the tolerances
 #   snakemake --report results/report.html     # browsable report of the figures
 
-from pathlib import Path
 
 from snakemake.utils import min_version
 
-from diskimpact import workflow_config
+from diskimpact import paths, workflow_config
 
 min_version("9.0")
 
 configfile: "config.yaml"
 # The schema with strict numbers (6.0 is no integer, NaN no number): diskimpact.workflow_config.
-workflow_config.validate(config, Path(workflow.basedir) / "schemas/config.schema.yaml")
+workflow_config.validate(config, paths.schema("config.schema.yaml"))
 
 include: "rules/common.smk"
 include: "rules/models.smk"

@@ -122,8 +122,7 @@ verification: {fraction: 0.05, seed: 1, parts: 2}
 # as model B's mode count, is measured, never chosen). At T > 0 only tunable ladders run, as
 # `samples` seeds against the thermal reference (the hot disk is chaotic: sample means compare).
 # --tolerance promises twice the calibrated error (diskimpact.tolerance.DEFAULT_SAFETY).
-calibration:
-  table: results/calibration/calibration.csv
+calibration:                    # table: where it is written (default results/calibration/calibration.csv)
   bases:
     - name: A_R20
       scene: {model: A, radius: 20}

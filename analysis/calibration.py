@@ -23,7 +23,7 @@ import textwrap
 from matplotlib import ticker
 import numpy as np
 
-from diskimpact import models
+from diskimpact import models, paths
 from diskimpact.calibration import read_table
 
 from .figures import STYLE, plt, save
@@ -37,8 +37,7 @@ WARM_PANEL_VELOCITY = 0.1                       # its T > 0 panel: the calibrate
 PAPER, FRONT = "paper settings (model defaults)", "Pareto front"
 UNRESOLVED = "open: error < 2 standard errors (T > 0)"
 BOUNDARY, DEFAULT_DT = "largest finishing dt", "the model's default dt (paper)"
-OUTPUTS = ("fig8_pareto.png", "fig8_pareto.pdf", "fig9_stability.png", "fig9_stability.pdf",
-           "stability.csv", "speedup.csv")
+OUTPUTS = paths.CALIBRATION_OUTPUTS
 STABILITY_COLUMNS = ("base", "model", "ladder", "temperature", "impact_velocity", "ladder_values",
                      "largest_stable_dt", "smallest_failing_dt", "largest_dt_within_1e-3",
                      "largest_dt_within_1e-5")

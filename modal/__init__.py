@@ -2,7 +2,8 @@
 
     diskimpact.modal.model.MODEL.run(scene) -> diskimpact.record.ImpactResult   (the registry's "B")
 
-model.py (the registry entry: knobs, defaults; light to import), impact.py (one run),
+model.py (the registry entry: knobs, defaults; light to import), schemes.py (the integrators by
+name), impact.py (one run),
 modes.py (the free modes of the disk), rim.py (rim height and wall quadrature),
 hamiltonian.py (energy and forces), integrate.py (symplectic and RK4 steps, the loop),
 thermal.py (equipartition initial state). Units: R = 1, c = sqrt(Y/rho) = 1 with

@@ -9,7 +9,7 @@ import numpy as np
 from .. import contact, defaults
 from ..record import Configuration, ImpactResult
 from . import hamiltonian, integrate, modes, rim, sites, thermal
-from .model import INTEGRATORS
+from .schemes import INTEGRATORS
 
 WINDOW_GROWTH = 2.0  # a window found too narrow is redone this much wider (at most pi/2)
 RIM_POINTS = 360     # points of the rim in the configuration a record keeps

@@ -5,19 +5,13 @@ import math
 
 from .. import defaults
 from ..models import Knob, Model, SceneError
+from .schemes import INTEGRATORS
 
 # The paper's modal disk (Gerl & Zippelius 1999, as Hayakawa & Kuninaka 2001 ran it), in R and R/c.
 MODAL_WALL_DECAY = 500.0            # a R
 MODAL_DT = 5.0e-3                   # R/c
 MODAL_MODES = 437                   # the paper's n <= 30, kR <= 30 box (1189: n, kR <= 50)
 
-# integrator knob value -> the description a record keeps (integrate.STEPPERS builds each)
-INTEGRATORS = {
-    "yoshida4": "Yoshida 4th-order composition of Strang splitting (exact free modes, wall kicks)",
-    "strang": "Strang splitting, 2nd order (exact free modes, wall kicks)",
-    "rk4": "classical 4th-order Runge-Kutta on the whole Hamiltonian (not symplectic: modes and "
-           "wall alike; stable for omega_max dt <= 2 sqrt(2))",
-}
 MAX_MODES = 20_000   # a dense mode table beyond this is more memory than any scene needs
 # Rim quadrature entries (points x modes) one array of the wall force holds: 5e7 doubles = 400 MB.
 MAX_QUADRATURE_ENTRIES = 50_000_000

@@ -37,9 +37,9 @@ import time
 from .errors import ContactNotOverError, InstabilityError
 from .impact import run_impact
 from .models import get
+from .paths import path_number
 from .record import git_commit, software_versions
 from .scene import Scene, SceneError
-from .sheet import fmt
 
 COLUMNS = ("base", "model", "base_scene", "ladder", "knob", "value", "settings", "tunable", "temperature",
            "impact_velocity", "samples", "finished", "status", "cor", "cor_reference", "cor_error",
@@ -93,7 +93,7 @@ class Point:
 
     @property
     def name(self):
-        return f"{self.base}_T{fmt(self.temperature)}_v{fmt(self.impact_velocity)}"
+        return f"{self.base}_T{path_number(self.temperature)}_v{path_number(self.impact_velocity)}"
 
     def to_json(self):
         return json.dumps({"base": self.base, "scene": self.scene, "temperature": self.temperature,

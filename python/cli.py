@@ -20,11 +20,11 @@ from pathlib import Path
 import sys
 import tempfile
 
-from . import models, movie
+from . import models, movie, paths
 from .errors import ContactNotOverError, InstabilityError, ModelError
 from .impact import run_impact
 from .record import output_paths
-from .scene import Scene, SceneError, check_step_budget
+from .scene import MAX_TEMPERATURE, MIN_VELOCITY, SHARED_FIELDS, Scene, SceneError, check_step_budget
 from .trajectory import check_every
 
 EXIT_BAD_INPUT = 2
@@ -111,7 +111,7 @@ def _add_scene_arguments(parser):
                              "calibrated range the paper's settings, said on stderr")
     parser.add_argument("--calibration", type=Path, default=None, metavar="FILE",
                         help="the calibration table --tolerance reads (default: "
-                             "results/calibration/calibration.csv, made by `snakemake calibrate`)")
+                             f"{paths.CALIBRATION_TABLE}, made by `snakemake calibrate`)")
     parser.add_argument("--tag", action="append", default=[], type=_tag, metavar="KEY=VALUE",
                         help="label kept in the record (the workflow: study, knob, value)")
     parser.add_argument("--verbose", action="store_true", help="show the run's progress on stderr")
@@ -202,7 +202,7 @@ def main(argv=None):
     try:
         args = build_parser().parse_args(argv)
         if args.command == "models":
-            print(models.describe())
+            print(describe_models())
             return 0
         if args.command == "impact":
             return _impact(args)
@@ -222,6 +222,27 @@ def main(argv=None):
     except OSError as error:  # a disk that filled up or went away while the outputs were written
         print(f"diskimpact: run failed, nothing written: {_one_line(error)}", file=sys.stderr)
         return EXIT_RUN_FAILED
+
+
+def describe_models():
+    """The text `diskimpact models` prints: each model with its knobs, defaults, ranges and units,
+    then the limits every scene shares."""
+    lines = []
+    for model in models.all_models():
+        lines.append(f"{model.name}: {model.label} - {model.description}")
+        lines.append(f"    dt                 default {model.default_dt} {model.time_unit}")
+        limits = model.wall_decay_limits
+        lines.append(f"    wall_decay         default {model.default_wall_decay} / {model.length_unit}"
+                     + (f", in [{limits[0]:g}, {limits[1]:g}]" if limits else ""))
+        for knob in model.knobs:
+            default = "model's rule" if knob.default is None else f"{knob.default}"
+            bounds = (f", in [{knob.minimum:g}, {knob.maximum:g}]"
+                      if knob.minimum is not None and knob.maximum is not None else "")
+            lines.append(f"    {knob.name:<18} default {default} {knob.unit}{bounds}  ({knob.help})")
+    lines.append(f"every model: impact velocity in [{MIN_VELOCITY:g}, 1) c, temperature in [0, {MAX_TEMPERATURE:g}] T0; "
+                 f"a scene whose run would take more than max_steps ({SHARED_FIELDS['max_steps'][0]:g}) steps "
+                 "is refused before it starts")
+    return "\n".join(lines)
 
 
 def _one_line(error):

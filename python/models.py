@@ -286,29 +286,6 @@ def all_knobs():
     return knobs
 
 
-def describe():
-    """The text `diskimpact models` prints: each model with its knobs, defaults, ranges and units,
-    then the limits every scene shares."""
-    from .scene import MAX_TEMPERATURE, MIN_VELOCITY, SHARED_FIELDS
-
-    lines = []
-    for model in all_models():
-        lines.append(f"{model.name}: {model.label} - {model.description}")
-        lines.append(f"    dt                 default {model.default_dt} {model.time_unit}")
-        limits = model.wall_decay_limits
-        lines.append(f"    wall_decay         default {model.default_wall_decay} / {model.length_unit}"
-                     + (f", in [{limits[0]:g}, {limits[1]:g}]" if limits else ""))
-        for knob in model.knobs:
-            default = "model's rule" if knob.default is None else f"{knob.default}"
-            bounds = (f", in [{knob.minimum:g}, {knob.maximum:g}]"
-                      if knob.minimum is not None and knob.maximum is not None else "")
-            lines.append(f"    {knob.name:<18} default {default} {knob.unit}{bounds}  ({knob.help})")
-    lines.append(f"every model: impact velocity in [{MIN_VELOCITY:g}, 1) c, temperature in [0, {MAX_TEMPERATURE:g}] T0; "
-                 f"a scene whose run would take more than max_steps ({SHARED_FIELDS['max_steps'][0]:g}) steps "
-                 "is refused before it starts")
-    return "\n".join(lines)
-
-
 def is_number(value):
     """A finite int or float (not a bool, NaN or infinity)."""
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)

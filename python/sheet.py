@@ -14,17 +14,13 @@ from pathlib import Path
 import shlex
 
 from . import models
+from .paths import path_number
 from .scene import Scene, SceneError
 
 # Scene fields a config entry may set, with their command-line flags; knobs add their own.
 FIELD_FLAGS = {"velocity": "--velocity", "temperature": "--temperature", "seed": "--seed",
                "dt": "--dt", "wall_decay": "--wall-decay"}
 SCENE_NAMES = {"velocity": "impact_velocity"}
-
-
-def fmt(number):
-    """How a number appears in a path: 0.1 -> '0.1', 1e-05 -> '1e-05' (15 significant digits)."""
-    return f"{number:.15g}" if isinstance(number, (int, float)) else str(number)
 
 
 @dataclass(frozen=True)
@@ -151,8 +147,8 @@ def row_name(fields, seeds=None):
     """A path stem from a row's settings, in key order whatever the order in the config:
     A_dt0.0064_radius40_T0_v0.1_s1 (groups: no seed)."""
     parts = [fields["model"]]
-    parts += [f"{k}{fmt(v)}" for k, v in sorted(fields.items()) if k not in ("model", "velocity", "temperature", "seed")]
-    parts += [f"T{fmt(fields.get('temperature', 0))}", f"v{fmt(fields['velocity'])}"]
+    parts += [f"{k}{path_number(v)}" for k, v in sorted(fields.items()) if k not in ("model", "velocity", "temperature", "seed")]
+    parts += [f"T{path_number(fields.get('temperature', 0))}", f"v{path_number(fields['velocity'])}"]
     if seeds is None:
         parts.append(f"s{fields.get('seed', 1)}")
     return "_".join(parts)

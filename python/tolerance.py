@@ -39,10 +39,11 @@ import math
 from pathlib import Path
 import sys
 
+from . import paths
 from .calibration import ERROR_COLUMNS, read_table
 from .models import SceneError, is_number
 
-DEFAULT_TABLE = Path(__file__).resolve().parents[1] / "results" / "calibration" / "calibration.csv"
+DEFAULT_TABLE = paths.default_calibration_table()
 DEFAULT_SAFETY = 2.0
 # Scene fields that say what is simulated at which cost, never how accurately.
 _FREE_FIELDS = {"impact_velocity", "temperature", "seed", "sample_every", "max_steps"}

@@ -7,9 +7,7 @@ from diskimpact.calibration import build_plan
 
 CALIBRATION_DIR = str(Path(CALIBRATION_TABLE).parent) if CALIBRATION else None
 CALIBRATION_POINTS = {point.name: point for point in build_plan(CALIBRATION)} if CALIBRATION else {}
-CALIBRATION_OUTPUTS = [f"{CALIBRATION_DIR}/{name}" for name in (
-    "fig8_pareto.png", "fig8_pareto.pdf", "fig9_stability.png", "fig9_stability.pdf",
-    "stability.csv", "speedup.csv")] if CALIBRATION else []
+CALIBRATION_OUTPUTS = [f"{CALIBRATION_DIR}/{name}" for name in paths.CALIBRATION_OUTPUTS] if CALIBRATION else []
 
 
 rule calibrate:

@@ -3,7 +3,7 @@ from pathlib import Path
 import shlex
 import sys
 
-from diskimpact import models
+from diskimpact import models, paths
 from diskimpact.checkout import settle
 from diskimpact.invalid_records import marks
 from diskimpact.sheet import build_sheet
@@ -23,16 +23,17 @@ shell.prefix("export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1;
 
 # The table --tolerance chooses from (rules/calibration.smk makes it).
 CALIBRATION = config.get("calibration")
-CALIBRATION_TABLE = check_folder(CALIBRATION["table"], "calibration.table") if CALIBRATION else None
+CALIBRATION_TABLE = check_folder(CALIBRATION.get("table", paths.CALIBRATION_TABLE), "calibration.table") \
+    if CALIBRATION else None
 
 # One row per impact or per sample group, every scene checked against the model registry.
 SHEET = build_sheet(PROFILE, CALIBRATION_TABLE)
 SEEDS = list(range(1, PROFILE["temperature_sweep"]["samples"] + 1))
 
-# Each path pattern, once. An impact writes its record, its series and its final configuration.
-RUN = f"{OUT}/runs/{{study}}/{{name}}"
-SAMPLE = f"{OUT}/runs/{{study}}/{{name}}/s{{seed}}"
-IMPACT_FILES = {"record": ".json", "series": ".npz", "final": ".final.data"}
+# Each path pattern, once (diskimpact.paths). An impact writes its record, its series and its final configuration.
+RUN = paths.RUN.format(out=OUT, study="{study}", name="{name}")
+SAMPLE = paths.SAMPLE.format(out=OUT, study="{study}", name="{name}", seed="{seed}")
+IMPACT_FILES = paths.IMPACT_FILES
 
 
 def beside(records, role):
@@ -89,7 +90,4 @@ COMPARED = list(SHEET.compared_curves("cor_vs_velocity"))
 RUN_FILES = records(SHEET.rows) + beside(study_records("force_vs_compression"), "series") + \
     beside(study_records("deformed_example"), "series") + beside(study_records("deformed_example"), "final")
 
-FIGURE_NAMES = ["fig1_cor_vs_velocity", "fig2_force_vs_compression", "fig3_contact_time",
-                "fig4_cor_vs_scaled_velocity", "fig5_critical_velocity", "fig6_deformed_disk",
-                "fig7_a_vs_b"]
-FIGURES = [f"{OUT}/figures/{name}.{ext}" for name in FIGURE_NAMES for ext in ("png", "pdf")]
+FIGURES = [path for number in paths.FIGURES for path in paths.figure_files(OUT, number)]

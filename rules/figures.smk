@@ -5,8 +5,8 @@ rule figure_cor_vs_velocity:
     input:
         rules.cor_table.output,
     output:
-        png=report(f"{OUT}/figures/fig1_cor_vs_velocity.png", caption="../report/fig1.rst", category="Figures"),
-        pdf=f"{OUT}/figures/fig1_cor_vs_velocity.pdf",
+        png=report(paths.figure_files(OUT, 1)[0], caption="../report/fig1.rst", category="Figures"),
+        pdf=paths.figure_files(OUT, 1)[1],
     log:
         f"{OUT}/logs/figures/figure1.log",
     shell:
@@ -18,8 +18,8 @@ rule figure_force_vs_compression:
         force=rules.force_series_table.output,
         static=rules.static_contact_table.output.table,
     output:
-        png=report(f"{OUT}/figures/fig2_force_vs_compression.png", caption="../report/fig2.rst", category="Figures"),
-        pdf=f"{OUT}/figures/fig2_force_vs_compression.pdf",
+        png=report(paths.figure_files(OUT, 2)[0], caption="../report/fig2.rst", category="Figures"),
+        pdf=paths.figure_files(OUT, 2)[1],
     log:
         f"{OUT}/logs/figures/figure2.log",
     shell:
@@ -31,8 +31,8 @@ rule figure_contact_time:
         table=rules.contact_time_table.output,
         theory=rules.theory_curves.output,
     output:
-        png=report(f"{OUT}/figures/fig3_contact_time.png", caption="../report/fig3.rst", category="Figures"),
-        pdf=f"{OUT}/figures/fig3_contact_time.pdf",
+        png=report(paths.figure_files(OUT, 3)[0], caption="../report/fig3.rst", category="Figures"),
+        pdf=paths.figure_files(OUT, 3)[1],
     log:
         f"{OUT}/logs/figures/figure3.log",
     shell:
@@ -44,8 +44,8 @@ rule figure_cor_vs_scaled_velocity:
         sweep=rules.sweep_table.output,
         critical=rules.critical_velocity.output.table,
     output:
-        png=report(f"{OUT}/figures/fig4_cor_vs_scaled_velocity.png", caption="../report/fig4.rst", category="Figures"),
-        pdf=f"{OUT}/figures/fig4_cor_vs_scaled_velocity.pdf",
+        png=report(paths.figure_files(OUT, 4)[0], caption="../report/fig4.rst", category="Figures"),
+        pdf=paths.figure_files(OUT, 4)[1],
     log:
         f"{OUT}/logs/figures/figure4.log",
     shell:
@@ -57,8 +57,8 @@ rule figure_critical_velocity:
         critical=rules.critical_velocity.output.table,
         summary=rules.critical_velocity.output.summary,
     output:
-        png=report(f"{OUT}/figures/fig5_critical_velocity.png", caption="../report/fig5.rst", category="Figures"),
-        pdf=f"{OUT}/figures/fig5_critical_velocity.pdf",
+        png=report(paths.figure_files(OUT, 5)[0], caption="../report/fig5.rst", category="Figures"),
+        pdf=paths.figure_files(OUT, 5)[1],
     log:
         f"{OUT}/logs/figures/figure5.log",
     shell:
@@ -71,8 +71,8 @@ rule figure_deformed_disk:
         series=beside(study_records("deformed_example"), "series"),
         final=beside(study_records("deformed_example"), "final"),
     output:
-        png=report(f"{OUT}/figures/fig6_deformed_disk.png", caption="../report/fig6.rst", category="Figures"),
-        pdf=f"{OUT}/figures/fig6_deformed_disk.pdf",
+        png=report(paths.figure_files(OUT, 6)[0], caption="../report/fig6.rst", category="Figures"),
+        pdf=paths.figure_files(OUT, 6)[1],
     log:
         f"{OUT}/logs/figures/figure6.log",
     shell:
@@ -84,8 +84,8 @@ rule figure_a_vs_b:
         table=rules.a_vs_b_table.output,
         summary=rules.summary.output,
     output:
-        png=report(f"{OUT}/figures/fig7_a_vs_b.png", caption="../report/fig7.rst", category="Figures"),
-        pdf=f"{OUT}/figures/fig7_a_vs_b.pdf",
+        png=report(paths.figure_files(OUT, 7)[0], caption="../report/fig7.rst", category="Figures"),
+        pdf=paths.figure_files(OUT, 7)[1],
     log:
         f"{OUT}/logs/figures/figure7.log",
     shell:

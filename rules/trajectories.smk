@@ -2,7 +2,7 @@
 # strain table and summary over it, and a movie (diskimpact movie).
 from types import SimpleNamespace
 
-TRAJECTORY_RUN = f"{OUT}/runs/trajectories/{{name}}"
+TRAJECTORY_RUN = paths.RUN.format(out=OUT, study="trajectories", name="{name}")
 TRAJECTORY_ROWS = SHEET.select("trajectories")
 TRAJECTORY_NAMES = [row.name for row in TRAJECTORY_ROWS]
 TRAJECTORY_OUTPUTS = [f"{OUT}/{kind}/trajectories/{name}.{ext}" for name in TRAJECTORY_NAMES

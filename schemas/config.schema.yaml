@@ -114,10 +114,10 @@ $defs:
       velocities: {$ref: "#/$defs/velocities"}
   calibration:
     type: object
-    required: [table, bases]
+    required: [bases]
     additionalProperties: false
     properties:
-      table: {type: string, minLength: 1}
+      table: {type: string, minLength: 1}   # default: diskimpact.paths.CALIBRATION_TABLE
       bases:
         type: array
         minItems: 1

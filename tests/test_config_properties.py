@@ -11,7 +11,7 @@ import yaml
 from config_checks import ROOT, check_like_the_workflow, set_key
 from diskimpact import workflow_config
 from diskimpact.scene import MIN_VELOCITY, SceneError
-from diskimpact.sheet import fmt
+from diskimpact.paths import path_number as fmt
 from diskimpact.workflow_config import RESERVED_CHARACTERS, ConfigError
 
 CONFIG = yaml.safe_load((ROOT / "config.yaml").read_text())

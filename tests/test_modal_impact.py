@@ -150,7 +150,7 @@ def test_integrator_knob_keeps_the_cor_of_integrator_order(integrator, dt):
 
 
 def test_integrator_knob_names_its_scheme_in_the_record():
-    from diskimpact.modal.model import INTEGRATORS
+    from diskimpact.modal.schemes import INTEGRATORS
 
     record = run_impact(Scene(model="B", impact_velocity=0.1, modes=40, integrator="strang"))
     assert record.settings["integrator"] == INTEGRATORS["strang"]

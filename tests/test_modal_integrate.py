@@ -195,7 +195,7 @@ def test_step_budget_exhausted_raises_contact_not_over():
 
 
 def test_every_integrator_knob_value_has_a_stepper():
-    from diskimpact.modal.model import INTEGRATORS
+    from diskimpact.modal.schemes import INTEGRATORS
 
     assert set(integrate.STEPPERS) == set(INTEGRATORS)
     with pytest.raises(ValueError, match="integrator must be one of"):

@@ -15,6 +15,7 @@ import tempfile
 
 import numpy as np
 
+from .. import paths
 from ..errors import ContactNotOverError
 from ..models import Knob
 from ..network.lattice import build_disk
@@ -24,7 +25,7 @@ from ..trajectory import frame_steps
 from .deck import deck_variables, run_deck
 from .files import WALL_TABLE_POINTS, write_disk_data, write_wall_table
 
-DECK = Path(__file__).resolve().parents[2] / "lammps_inputs" / "impact_A.lmp"
+DECK = paths.deck("impact_A.lmp")
 WALL_FORMS = ("table", "lepton")
 SERIES_COLUMNS = ("step", "time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift")
 
@@ -43,7 +44,7 @@ class LatticeModel(SpringNetworkModel):
              minimum=10, maximum=10**7),
         LATTICE_ANGLE,
     )
-    inputs = (str(DECK.relative_to(DECK.parents[1])),)
+    inputs = ("lammps_inputs/impact_A.lmp",)
 
     def calibration_covers(self, name, calibrated, value):
         """A time step calibrated at radius R is taken to hold for larger disks (the bond and wall

@@ -5,11 +5,12 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import paths
 from ..errors import ModelError
 from .deck import deck_word, lammps_class
 from .files import write_disk_data
 
-STATIC_DECK = Path(__file__).resolve().parents[2] / "lammps_inputs" / "static_A.lmp"
+STATIC_DECK = paths.deck("static_A.lmp")
 
 
 def press_disk(disk, force, wall_decay, wall_strength, scratch):

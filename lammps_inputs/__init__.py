@@ -1,0 +1,1 @@
+"""The LAMMPS decks and their data, shipped with the package as data (diskimpact.paths.deck)."""
