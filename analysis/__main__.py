@@ -23,7 +23,7 @@ import json
 from pathlib import Path
 import sys
 
-from . import calibration, figures, series, static, summary, tables, temperature, theory
+from . import calibration_figures, figures, series, static_summary, summary, tables, temperature, theory
 from .fits import contact_time_fit
 
 
@@ -69,7 +69,7 @@ def _figure2(args):
 def _static_contact(args):
     rows = [row for path in args.runs for row in tables.read_csv(path)]
     tables.write_csv(args.out, rows)
-    Path(args.summary).write_text(json.dumps(_finite_or_null(static.static_summary(rows)), indent=2) + "\n")
+    Path(args.summary).write_text(json.dumps(_finite_or_null(static_summary.static_summary(rows)), indent=2) + "\n")
 
 
 def _figure3(args):
@@ -149,11 +149,11 @@ def _figure7(args):
 
 
 def _calibration(args):
-    calibration.write_outputs(args.table, args.outdir)
+    calibration_figures.write_outputs(args.table, args.outdir)
 
 
 def _trajectory(args):
-    from .trajectory import COLUMNS, trajectory_table  # MDAnalysis: loaded for this command only
+    from .strain_table import COLUMNS, trajectory_table  # MDAnalysis: loaded for this command only
 
     rows, summary_ = trajectory_table(args.record)
     tables.write_csv(args.out, rows, COLUMNS)

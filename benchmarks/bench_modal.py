@@ -30,7 +30,7 @@ import time
 for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_name, "1")
 
-from diskimpact.impact import run_impact  # noqa: E402
+from diskimpact.runner import run_impact  # noqa: E402
 from diskimpact.modal import integrate, modes  # noqa: E402
 from diskimpact.record import git_commit, software_versions  # noqa: E402
 from diskimpact.scene import Scene  # noqa: E402
@@ -110,7 +110,7 @@ def impact_costs(mode_count, velocity, dts, integrators, repeats):
 # then times its first impact and three later ones (argv: modes, velocity).
 FIRST_CALL_PROBE = """
 import json, sys, time
-from diskimpact.impact import run_impact
+from diskimpact.runner import run_impact
 from diskimpact.scene import Scene
 scene = Scene(model="B", impact_velocity=float(sys.argv[2]), modes=int(sys.argv[1]), dt=0.01)
 seconds = []

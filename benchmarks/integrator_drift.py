@@ -34,7 +34,7 @@ import numpy as np  # noqa: E402
 
 from diskimpact import defaults  # noqa: E402
 from diskimpact.modal import hamiltonian, integrate, modes, rim  # noqa: E402
-from diskimpact.modal.model import MODAL_WALL_DECAY  # noqa: E402
+from diskimpact.modal.modal_model import MODAL_WALL_DECAY  # noqa: E402
 from diskimpact.record import git_commit, software_versions  # noqa: E402
 
 INTEGRATORS = ("strang", "yoshida4", "rk4")

@@ -20,9 +20,9 @@ for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import numpy as np  # noqa: E402
 
-from diskimpact.impact import run_impact  # noqa: E402
+from diskimpact.runner import run_impact  # noqa: E402
 from diskimpact.network.lattice import build_disk  # noqa: E402
-from diskimpact.linear.modal import normal_modes  # noqa: E402
+from diskimpact.linear.normal_modes import normal_modes  # noqa: E402
 from diskimpact.record import git_commit, software_versions  # noqa: E402
 from diskimpact.scene import Scene  # noqa: E402
 

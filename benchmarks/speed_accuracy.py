@@ -21,7 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from diskimpact.errors import ContactNotOverError, InstabilityError  # noqa: E402
-from diskimpact.impact import run_impact  # noqa: E402
+from diskimpact.runner import run_impact  # noqa: E402
 from diskimpact.record import git_commit, software_versions  # noqa: E402
 from diskimpact.scene import Scene  # noqa: E402
 

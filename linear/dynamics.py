@@ -13,9 +13,9 @@ import math
 import numpy as np
 
 from ..errors import ContactNotOverError, InstabilityError
-from ..network.start import gap_for
+from ..network.start_gap import gap_for
 from ..trajectory import DumpWriter, box_around
-from .network import spring_energy, stiffness_matrix
+from .stiffness import spring_energy, stiffness_matrix
 
 WALL_CUTOFF = 1.0  # d0, as model A's table
 

@@ -1,6 +1,6 @@
 """Model B: the Gerl-Zippelius modal continuum disk (NumPy/SciPy only).
 
-    diskimpact.modal.model.MODEL.run(scene) -> diskimpact.record.ImpactResult   (the registry's "B")
+    diskimpact.modal.modal_model.MODEL.run(scene) -> diskimpact.record.ImpactResult   (the registry's "B")
 
 model.py (the registry entry: knobs, defaults; light to import), schemes.py (the integrators by
 name), impact.py (one run),

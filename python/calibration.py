@@ -35,7 +35,7 @@ import sys
 import time
 
 from .errors import ContactNotOverError, InstabilityError
-from .impact import run_impact
+from .runner import run_impact
 from .models import get
 from .paths import path_number
 from .record import git_commit, software_versions

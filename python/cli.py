@@ -22,7 +22,7 @@ import tempfile
 
 from . import models, movie, paths
 from .errors import ContactNotOverError, InstabilityError, ModelError
-from .impact import run_impact
+from .runner import run_impact
 from .record import output_paths
 from .scene import MAX_TEMPERATURE, MIN_VELOCITY, SHARED_FIELDS, Scene, SceneError, check_step_budget
 from .trajectory import check_every

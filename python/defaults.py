@@ -1,7 +1,7 @@
 """The paper's settings (Hayakawa & Kuninaka 2001) that every model shares, stated once.
 
-Each model's own (its time step, wall and size) live with the model: diskimpact.network.model
-(the lattice disk of models A and L), diskimpact.model_a.files (the wall table), diskimpact.modal.model.
+Each model's own (its time step, wall and size) live with the model: diskimpact.network.network_model
+(the lattice disk of models A and L), diskimpact.model_a.deck_files (the wall table), diskimpact.modal.modal_model.
 """
 
 WALL_STRENGTH_RATIO = 0.5           # V0 = a / 2

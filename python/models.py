@@ -22,9 +22,9 @@ class SceneError(ValueError):
 # name -> "module:attribute" of the model object; imported on first use, so that asking the
 # registry does not load LAMMPS or build mode tables.
 BUILTIN = {
-    "A": "diskimpact.model_a.model:MODEL",
-    "B": "diskimpact.modal.model:MODEL",
-    "L": "diskimpact.linear.model:MODEL",
+    "A": "diskimpact.model_a.lammps_model:MODEL",
+    "B": "diskimpact.modal.modal_model:MODEL",
+    "L": "diskimpact.linear.linear_model:MODEL",
 }
 
 _registered = {}

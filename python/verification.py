@@ -25,7 +25,7 @@ import statistics
 import sys
 
 from . import models
-from .impact import run_impact
+from .runner import run_impact
 from .record import load_record
 from .scene import Scene
 

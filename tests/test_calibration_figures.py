@@ -7,7 +7,7 @@ import math
 import pytest
 
 from diskimpact import models
-from diskimpact.analysis import calibration
+from diskimpact.analysis import calibration_figures as calibration
 from diskimpact.analysis.__main__ import main
 from diskimpact.analysis.tables import read_csv
 from diskimpact.calibration import COLUMNS, read_table

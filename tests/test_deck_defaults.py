@@ -6,10 +6,10 @@ import re
 import pytest
 
 from diskimpact import defaults, units
-from diskimpact.model_a.files import WALL_TABLE_POINTS
-from diskimpact.model_a.model import DECK, MODEL
-from diskimpact.network.model import LATTICE_DT, LATTICE_RADIUS, LATTICE_WALL_DECAY
-from diskimpact.network.start import THERMAL_MARGIN
+from diskimpact.model_a.deck_files import WALL_TABLE_POINTS
+from diskimpact.model_a.lammps_model import DECK, MODEL
+from diskimpact.network.network_model import LATTICE_DT, LATTICE_RADIUS, LATTICE_WALL_DECAY
+from diskimpact.network.start_gap import THERMAL_MARGIN
 from diskimpact.scene import SHARED_FIELDS
 
 

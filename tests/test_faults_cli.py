@@ -16,7 +16,7 @@ import pytest
 
 from diskimpact import models
 from diskimpact.cli import main
-from diskimpact.model_a.model import DECK
+from diskimpact.model_a.lammps_model import DECK
 from diskimpact.scene import SHARED_FIELDS, Scene, SceneError
 
 CLI = Path(sys.prefix) / "bin" / "diskimpact"
@@ -211,7 +211,7 @@ def test_model_b_wall_decay_outside_its_limits_exits_2(tmp_path, no_runs, capsys
     dict(model="L", impact_velocity=0.05, radius=5, dt=0.0064),
 ])
 def test_the_step_estimate_stays_below_the_steps_a_run_takes(scene):
-    from diskimpact.impact import run_impact
+    from diskimpact.runner import run_impact
 
     scene = Scene(**scene)
     steps = run_impact(scene).steps
@@ -275,7 +275,7 @@ def test_model_b_velocity_limit_is_where_the_hertz_estimate_ends():
 
 
 def test_a_wall_table_that_does_not_fit_in_floating_point_is_not_written(tmp_path):
-    from diskimpact.model_a.files import write_wall_table
+    from diskimpact.model_a.deck_files import write_wall_table
 
     with pytest.raises(ValueError, match="floating point"):
         write_wall_table(tmp_path / "wall.table", 1e300, 5e299)
@@ -320,7 +320,7 @@ def test_a_failed_rerun_keeps_the_old_record_untouched(model, good, failing, tmp
 @pytest.mark.parametrize("model, knobs", [("A", {"radius": 5}), ("B", {"modes": 10}), ("L", {"radius": 5})])
 def test_a_run_out_of_steps_writes_nothing_and_keeps_the_old_record(model, knobs, tmp_path):
     from diskimpact.errors import ContactNotOverError
-    from diskimpact.impact import run_impact
+    from diskimpact.runner import run_impact
 
     out = tmp_path / "a.json"
     scene = Scene(model=model, impact_velocity=0.1, **knobs)
@@ -336,7 +336,7 @@ def test_a_run_out_of_steps_writes_nothing_and_keeps_the_old_record(model, knobs
 def test_a_lammps_error_that_is_no_instability_is_one_line_with_status_1(tmp_path, monkeypatch, capsys):
     deck = tmp_path / "broken.lmp"
     deck.write_text(DECK.read_text().replace("fix             flat all enforce2d", "fix flat all no_such_style"))
-    monkeypatch.setattr("diskimpact.model_a.model.DECK", deck)
+    monkeypatch.setattr("diskimpact.model_a.lammps_model.DECK", deck)
     assert main(["impact", *FAST_A, "--out", str(tmp_path / "a.json")]) == 1
     line = _one_error_line(capsys.readouterr(), "diskimpact: run failed, no COR reported: model A: LAMMPS stopped:")
     assert "no_such_style" in line

@@ -22,7 +22,7 @@ import pytest
 
 from diskimpact.analysis.base import UnreadableRecord
 from diskimpact.analysis.tables import RecordTable
-from diskimpact.impact import run_impact
+from diskimpact.runner import run_impact
 from diskimpact.record import RecordError, load_record
 from diskimpact.scene import Scene
 

@@ -361,7 +361,7 @@ def test_the_slurm_profile_plans_every_rule_with_a_runtime_and_a_memory(tmp_path
 
 @pytest.mark.parametrize("temperature", ["0", "0.01"])
 def test_the_deck_under_mpi_gives_the_serial_cor(tmp_path, temperature):
-    from diskimpact.model_a.model import DECK
+    from diskimpact.model_a.lammps_model import DECK
 
     bin_folder = Path(sys.executable).parent
     subprocess.run([str(bin_folder / "diskimpact"), "prepare", "--radius", "6", "--dir", str(tmp_path)],

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from diskimpact import hertz
-from diskimpact.impact import run_impact
+from diskimpact.runner import run_impact
 from diskimpact.modal import hamiltonian, modes, thermal
 from diskimpact.record import REQUIRED_KEYS, load_record
 from diskimpact.scene import Scene, SceneError

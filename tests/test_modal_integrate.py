@@ -6,7 +6,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from diskimpact.impact import run_impact
+from diskimpact.runner import run_impact
 from diskimpact.errors import ContactNotOverError, InstabilityError
 from diskimpact.modal import hamiltonian, integrate, modes
 from diskimpact.scene import Scene

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from diskimpact.impact import run_impact
+from diskimpact.runner import run_impact
 from diskimpact.modal import hamiltonian, integrate, modes, rim
 from diskimpact.scene import Scene
 

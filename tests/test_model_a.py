@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 from diskimpact.errors import ContactNotOverError, InstabilityError
-from diskimpact.impact import run_impact
+from diskimpact.runner import run_impact
 from diskimpact.model_a.deck import deck_variables, lammps_class
-from diskimpact.model_a.model import DECK
-from diskimpact.model_a.files import write_disk_data, write_wall_table
+from diskimpact.model_a.lammps_model import DECK
+from diskimpact.model_a.deck_files import write_disk_data, write_wall_table
 from diskimpact.network.lattice import build_disk
 
 LMP = Path(sys.prefix) / "bin" / "lmp"

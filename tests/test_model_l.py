@@ -8,10 +8,10 @@ import pytest
 from diskimpact import models
 from diskimpact.cli import main
 from diskimpact.errors import InstabilityError
-from diskimpact.impact import run_impact
+from diskimpact.runner import run_impact
 from diskimpact.network.lattice import build_disk, spring_energy
 from diskimpact.linear.dynamics import thermal_velocities
-from diskimpact.linear.network import stiffness_matrix
+from diskimpact.linear.stiffness import stiffness_matrix
 from diskimpact.record import load_record
 from diskimpact.scene import Scene
 
@@ -96,7 +96,7 @@ def test_model_l_runs_through_the_command_line_and_the_record(tmp_path, capsys):
 
 def test_the_two_forms_of_model_l_agree_on_the_cor():
     """Normal modes with exact free flow and wall kicks against velocity Verlet in real space."""
-    from diskimpact.linear import dynamics, modal
+    from diskimpact.linear import dynamics, normal_modes as modal
 
     disk = build_disk(10)
     hit = scene(radius=10, impact_velocity=0.1, dt=3.2e-3)
@@ -122,7 +122,7 @@ def test_the_modal_form_runs_through_the_command_line_and_refuses_what_it_cannot
 
 
 def test_the_modes_integrated_are_the_hessian_eigenmodes_and_a_narrow_window_is_refused():
-    from diskimpact.linear import modal
+    from diskimpact.linear import normal_modes as modal
 
     disk = build_disk(4)
     omega, shapes = modal.normal_modes(disk.positions, disk.bonds)
@@ -147,7 +147,7 @@ def test_the_wall_on_the_rim_only_gives_the_same_impact_as_on_every_site():
 
 
 def test_the_static_contact_of_the_linear_lattice_balances_the_load_and_is_linear_at_small_loads():
-    from diskimpact.linear.static import press
+    from diskimpact.linear.equilibrium import press
 
     disk = build_disk(10)
     small, double = (press(disk, force, 100.0, 50.0) for force in (1e-3, 2e-3))

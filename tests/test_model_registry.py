@@ -14,7 +14,7 @@ import pytest
 from diskimpact import models
 from diskimpact.analysis import summary, tables
 from diskimpact.cli import main
-from diskimpact.impact import run_impact
+from diskimpact.runner import run_impact
 from diskimpact.record import Configuration, ImpactResult, load_record
 from diskimpact.scene import Scene, SceneError
 from diskimpact.sheet import build_sheet

@@ -8,7 +8,7 @@ import pytest
 
 from diskimpact import models
 from diskimpact.errors import InstabilityError
-from diskimpact.impact import run_impact
+from diskimpact.runner import run_impact
 from diskimpact.record import SERIES_KEYS, Configuration, ImpactResult, RecordError, load_record
 from diskimpact.scene import Scene
 

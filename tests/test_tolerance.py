@@ -8,7 +8,7 @@ import pytest
 from diskimpact import calibration, tolerance
 from diskimpact.calibration import COLUMNS, Ladder, Point, run_point
 from diskimpact.cli import main
-from diskimpact.impact import run_impact
+from diskimpact.runner import run_impact
 from diskimpact.record import load_record
 from diskimpact.scene import Scene, SceneError
 

@@ -12,7 +12,7 @@ import pytest
 
 from diskimpact import units
 from diskimpact.strain import edge_strains, triangle_edges, triangle_strains
-from diskimpact.analysis.trajectory import COLUMNS, RINGS, trajectory_table
+from diskimpact.analysis.strain_table import COLUMNS, RINGS, trajectory_table
 from diskimpact.cli import main
 from diskimpact.network.lattice import build_disk, triangles
 from diskimpact.record import load_record

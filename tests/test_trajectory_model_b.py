@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from diskimpact import defaults
-from diskimpact.modal.model import MODAL_DT
+from diskimpact.modal.modal_model import MODAL_DT
 from diskimpact.cli import main
-from diskimpact.modal import hamiltonian, impact, integrate, modes, sites
+from diskimpact.modal import hamiltonian, integrate, modal_run as impact, modes, sites
 from diskimpact.trajectory import COLUMNS, TrajectoryRequest, frame_steps, read_frames
 
 MODES, VELOCITY, EVERY = 60, 0.1, 200

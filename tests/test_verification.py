@@ -3,7 +3,7 @@
 import pytest
 
 from diskimpact import verification
-from diskimpact.impact import run_impact
+from diskimpact.runner import run_impact
 from diskimpact.scene import Scene
 from diskimpact.tolerance import Choice, Tolerance
 

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 
 from ..errors import InstabilityError, ModelError
-from ..network.start import THERMAL_MARGIN
+from ..network.start_gap import THERMAL_MARGIN
 
 # LAMMPS errors that mean the dynamics failed rather than the input.
 INSTABILITY_MARKERS = ("inside fix wall", "Lost atoms", "Out of range", "halt condition",

@@ -19,11 +19,11 @@ from .. import paths
 from ..errors import ContactNotOverError
 from ..models import Knob
 from ..network.lattice import build_disk
-from ..network.model import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
-from ..network.start import gap_for
+from ..network.network_model import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
+from ..network.start_gap import gap_for
 from ..trajectory import frame_steps
 from .deck import deck_variables, run_deck
-from .files import WALL_TABLE_POINTS, write_disk_data, write_wall_table
+from .deck_files import WALL_TABLE_POINTS, write_disk_data, write_wall_table
 
 DECK = paths.deck("impact_A.lmp")
 WALL_FORMS = ("table", "lepton")
@@ -65,18 +65,18 @@ class LatticeModel(SpringNetworkModel):
         return [Path(folder) / f"disk_R{settings['radius']}.data", Path(folder) / "wall.table"]
 
     def prepare(self, settings, folder):
-        from .files import prepare
+        from .deck_files import prepare
 
         return prepare(settings, *self.prepared_files(settings, folder))
 
     def press_provenance(self):
-        from .press import STATIC_DECK
+        from .minimize import STATIC_DECK
 
         return super().press_provenance() | {"deck_sha256": hashlib.sha256(STATIC_DECK.read_bytes()).hexdigest()}
 
     def press_disk(self, disk, force, wall_decay, wall_strength, scratch):
         """Nonlinear springs relaxed by LAMMPS minimize (lammps_inputs/static_A.lmp)."""
-        from .press import press_disk
+        from .minimize import press_disk
 
         return press_disk(disk, force, wall_decay, wall_strength, scratch)
 

@@ -4,7 +4,7 @@ import sys
 
 from ..models import Knob, SceneError
 from ..network.lattice import build_disk
-from ..network.model import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
+from ..network.network_model import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
 from ..trajectory import TrajectoryError
 
 FORMS = ("verlet", "modes")
@@ -31,7 +31,7 @@ class LinearLatticeModel(SpringNetworkModel):
     def validate(self, scene):
         if scene.form != "modes":
             return
-        from .modal import MAX_RADIUS
+        from .normal_modes import MAX_RADIUS
 
         problems = []
         if scene.temperature > 0:
@@ -46,8 +46,8 @@ class LinearLatticeModel(SpringNetworkModel):
             raise SceneError("model L, form modes needs " + "; ".join(problems) + ": use form verlet")
 
     def press_disk(self, disk, force, wall_decay, wall_strength, scratch):
-        """The linearised network's equilibrium by Newton's method (diskimpact.linear.static)."""
-        from .static import press
+        """The linearised network's equilibrium by Newton's method (diskimpact.linear.equilibrium)."""
+        from .equilibrium import press
 
         result = press(disk, force, wall_decay, wall_strength)
         return (result["positions"], result["compression"], result["iterations"], result["residual"],
@@ -64,7 +64,7 @@ class LinearLatticeModel(SpringNetworkModel):
                   f"v = {scene.impact_velocity:g} c, T = {scene.temperature:g} T0: integrating ({scene.form})",
                   file=sys.stderr)
         if scene.form == "modes":
-            from .modal import run
+            from .normal_modes import run
 
             result, series, final = run(disk, scene, window=float(scene.window))
             integrator = ("normal modes of the linearised network, exact free flow, Strang-split wall kicks "

@@ -8,7 +8,7 @@ import numpy as np
 from .. import paths
 from ..errors import ModelError
 from .deck import deck_word, lammps_class
-from .files import write_disk_data
+from .deck_files import write_disk_data
 
 STATIC_DECK = paths.deck("static_A.lmp")
 

@@ -80,7 +80,7 @@ class ModalModel(Model):
         over after scene.max_steps. The integrator is imported here, so that asking the
         registry about model B costs nothing.
         """
-        from .impact import run_modal_impact
+        from .modal_run import run_modal_impact
 
         return run_modal_impact(scene, verbose, table, trajectory)
 

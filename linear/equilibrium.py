@@ -20,7 +20,7 @@ from scipy import sparse
 from scipy.sparse.linalg import spsolve
 
 from .dynamics import WALL_CUTOFF
-from .network import stiffness_matrix
+from .stiffness import stiffness_matrix
 
 STEP_TOLERANCE = 1e-9   # d0: converged when a Newton step moves no site further (h is 1e-2 to 1 d0)
 MAX_ITERATIONS = 50

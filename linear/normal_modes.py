@@ -18,9 +18,9 @@ import math
 import numpy as np
 
 from ..errors import ContactNotOverError, InstabilityError
-from ..network.start import gap_for
+from ..network.start_gap import gap_for
 from .dynamics import WALL_CUTOFF
-from .network import stiffness_matrix
+from .stiffness import stiffness_matrix
 
 MAX_RADIUS = 25   # d0: 2N = 4.4k, a dense eigendecomposition of a minute
 

@@ -55,13 +55,13 @@ class SpringNetworkModel(Model):
         return record.settings["n_points"], "point-steps"
 
     def press(self, settings, loads):
-        """The static contact law of the network (diskimpact.network.press) with this model's solver."""
-        from .press import pressings
+        """The static contact law of the network (diskimpact.network.pressing) with this model's solver."""
+        from .pressing import pressings
 
         return pressings(self.press_disk, settings, loads)
 
     def press_provenance(self):
-        from .press import CONTACT_SHARE
+        from .pressing import CONTACT_SHARE
 
         return {"deck_sha256": None, "contact_share": CONTACT_SHARE}
 
