@@ -3,7 +3,7 @@
     table OUT.csv RECORD.json...            one row per record
     force-series OUT.csv RECORD.json...     force vs compression with Hertz and quasi-static
     theory OUT.csv V...                     contact times of the continuum theories
-    summary OUT.json --cor CSV --contact CSV --force CSV --avb CSV [--compare CURVE CURVE]
+    summary OUT.json --cor CSV --contact CSV --force CSV --avb CSV
     figure1 COR.csv OUT.png                 (and OUT.pdf)
     figure2 FORCE.csv OUT.png [--static STATIC.csv]
     static-contact OUT.csv OUT.json STATIC.csv...   the static contact law's runs in one table
@@ -48,8 +48,8 @@ def _theory(args):
 
 def _summary(args):
     result = {
-        "figure1": summary.cor_summary(tables.read_csv(args.cor), args.compare),
-        "decomposition": summary.decomposition(tables.read_csv(args.cor), args.compare) if args.compare else None,
+        "figure1": summary.cor_summary(tables.read_csv(args.cor)),
+        "decomposition": summary.decomposition(tables.read_csv(args.cor)),
         "figure2": summary.force_summary(tables.read_csv(args.force)),
         "figure3": summary.contact_time_summary(tables.read_csv(args.contact)),
         "a_vs_b": summary.a_vs_b_summary(tables.read_csv(args.avb)),
@@ -177,8 +177,6 @@ def build_parser():
     p.add_argument("out", type=Path)
     for name in ("--cor", "--contact", "--force", "--avb"):
         p.add_argument(name, type=Path, required=True)
-    p.add_argument("--compare", nargs=2, metavar="CURVE", default=None,
-                   help="the two curves of the figure-1 table whose difference to report, e.g. 'A R20' 'B 1189'")
     p.set_defaults(func=_summary)
     p = commands.add_parser("critical")
     p.add_argument("sweep", type=Path)

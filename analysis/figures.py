@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 from diskimpact import models  # noqa: E402
 
 from . import theory  # noqa: E402
-from .summary import is_plastic, variant_radius  # noqa: E402
+from .summary import is_plastic, role_of, variant_radius  # noqa: E402
 
 STYLE = {"figure.dpi": 110, "font.size": 10, "axes.grid": True, "grid.alpha": 0.3,
          "legend.frameon": False}
@@ -118,7 +118,7 @@ def _static_panels(ax_law, ax_deviation, rows):
     for (model, radius), run in sorted(by_run.items()):
         run.sort(key=lambda r: r["load"])
         colour = colours[radii.index(radius) % len(colours)]
-        marker, line = ("o", "-") if model == "A" else ("^", ":")
+        marker, line = ("o", "-") if models.get(model).role == "lattice" else ("^", ":")
         f = [r["load"] for r in run]
         label = f"{models.get(model).label}, R = {radius}"
         ax_law.plot(f, [r["compression"] for r in run], marker + line, color=colour, ms=4, lw=0.8, label=label)
@@ -304,7 +304,7 @@ def figure_a_vs_b(rows, png_path, decomposition=None):
                     slope, limit = np.polyfit(inverse, cors, 1)
                     grid = np.linspace(0, inverse.max(), 20)
                     ax_r.plot(grid, slope * grid + limit, line, color=colour, lw=0.8)
-            for r in (r for r in at_v if r["tag_knob"] == "none"):
+            for r in (r for r in at_v if r["tag_knob"] == "none" and role_of(r) == "continuum"):
                 ax_r.plot(0, r["cor"], "*", ms=11, color=colour, label=r["label"] if v == velocities[0] else None)
             for model in sorted({r["model"] for r in at_v if r["tag_knob"] == "wall_decay"}):
                 walls = sorted((r["wall_decay"] * r["disk_radius"], r["cor"]) for r in at_v
@@ -333,21 +333,23 @@ def figure_a_vs_b(rows, png_path, decomposition=None):
 
 
 def _decomposition_panel(ax, decomposition):
-    """A - B, A - L (the springs' nonlinearity) and L - B (the lattice's discreteness) against v."""
+    """lattice - continuum, lattice - linearised (the springs' nonlinearity) and linearised -
+    continuum (the lattice's discreteness) against v, each model by its registry name."""
     first, linear, second = decomposition["curves"]
+    a, l, b = (decomposition["models"][role] for role in ("lattice", "linearised", "continuum"))
     table = {float(v): entry for v, entry in decomposition["by_velocity"].items()}
-    plastic = sorted(x for x in table if table[x]["A_plastic"])
-    v = np.array(sorted(x for x in table if x not in plastic))   # a plastic A is off any elastic scale
-    for key, style, label in (("A_minus_B", "ko-", f"A - B ({first} - {second})"),
-                              ("A_minus_L", "s--", f"A - L: the springs' nonlinearity ({linear})"),
-                              ("L_minus_B", "^:", "L - B: the lattice's discreteness")):
+    plastic = sorted(x for x in table if table[x]["lattice_plastic"])
+    v = np.array(sorted(x for x in table if x not in plastic))   # a plastic lattice is off any elastic scale
+    for key, style, label in (("lattice_minus_continuum", "ko-", f"{a} - {b} ({first} - {second})"),
+                              ("lattice_minus_linearised", "s--", f"{a} - {l}: the springs' nonlinearity ({linear})"),
+                              ("linearised_minus_continuum", "^:", f"{l} - {b}: the lattice's discreteness")):
         ax.plot(v, [table[x][key] for x in v], style, ms=4, lw=1, label=label)
     if plastic:
-        ax.text(0.02, 0.02, "left out, A plastic: " + ", ".join(f"{x:g} c" for x in plastic),
+        ax.text(0.02, 0.02, f"left out, {a} plastic: " + ", ".join(f"{x:g} c" for x in plastic),
                 transform=ax.transAxes, fontsize=7, color="tab:red")
     ax.axhline(0.0, color="0.5", lw=0.8)
     ax.set_xscale("log")
     ax.set_xlabel("impact velocity $v/c$ (figure 1's runs)")
     ax.set_ylabel("COR difference")
-    ax.set_title("A - B = (A - L) + (L - B)")
+    ax.set_title(f"{a} - {b} = ({a} - {l}) + ({l} - {b})")
     ax.legend(fontsize=7)

@@ -2,6 +2,7 @@
 
 from collections import defaultdict
 
+from diskimpact import models
 from diskimpact.static_law import GERL_ZIPPELIUS_CONSTANT, HERTZ_CONSTANT
 
 HERTZ, GERL_ZIPPELIUS = "deviation_hertz", "deviation_gerl_zippelius"
@@ -9,7 +10,8 @@ HERTZ, GERL_ZIPPELIUS = "deviation_hertz", "deviation_gerl_zippelius"
 
 def static_summary(rows):
     """Per model and radius: the largest |h / h_law - 1| of each law, both at the largest load,
-    the log constant there; per radius: model A's h over model L's (the springs' nonlinearity)."""
+    the log constant there; per radius: the lattice's h over the linearised lattice's (the springs'
+    nonlinearity)."""
     by_run = defaultdict(list)
     for row in rows:
         by_run[(row["model"], int(row["radius"]))].append(row)
@@ -29,11 +31,13 @@ def static_summary(rows):
                        else "hertz" if all(abs(r[HERTZ]) <= abs(r[GERL_ZIPPELIUS]) for r in run) else "neither always"),
         }
     nonlinearity = {}
+    role = {model: models.get(model).role for model, _ in by_run}
+    linearised = {radius: run for (model, radius), run in by_run.items() if role[model] == "linearised"}
     for (model, radius), run in by_run.items():
-        if model == "A" and ("L", radius) in by_run:
-            linear = {r["load"]: r["compression"] for r in by_run[("L", radius)]}
+        if role[model] == "lattice" and radius in linearised:
+            linear = {r["load"]: r["compression"] for r in linearised[radius]}
             ratios = [r["compression"] / linear[r["load"]] - 1 for r in run if r["load"] in linear]
             if ratios:
-                nonlinearity[f"R{radius}"] = {"largest_relative_difference_A_minus_L": max(ratios, key=abs)}
+                nonlinearity[f"R{radius}"] = {"largest_relative_difference_lattice_minus_linearised": max(ratios, key=abs)}
     return {"runs": runs, "nonlinearity": nonlinearity,
             "constants": {"hertz": HERTZ_CONSTANT, "gerl_zippelius": GERL_ZIPPELIUS_CONSTANT}}

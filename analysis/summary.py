@@ -15,17 +15,47 @@ HIGH_VELOCITY = 0.1  # the seed: models A and B "almost identical" for v >= 0.1 
 
 
 def is_plastic(row):
-    """A run its model judges plastically deformed (model A: inverted lattice triangles)."""
+    """A run its model judges plastically deformed (a lattice: inverted triangles)."""
     return bool(row.get("plastic"))
 
 
-def cor_summary(rows, compare=None):
+def role_of(row):
+    """The role (diskimpact.models.ROLES) of the model that made a table row."""
+    return models.get(row["model"]).role
+
+
+def _one_model_per_role(pairs, study):
+    """{role: model} of (role, model) pairs; ValueError if two models share a role, whose keys
+    in the summary would then collide."""
+    by_role = {}
+    for role, model in pairs:
+        if by_role.setdefault(role, model) != model:
+            raise ValueError(f"{study}: models {by_role[role]} and {model} both have the role {role!r}; "
+                             "the summary names its keys by role")
+    return by_role
+
+
+def compared_curves(rows):
+    """(lattice curve, continuum curve) that figure 1 compares: of each role, the curve at the
+    largest size (radius, mode count); None if either role has no curve."""
+    best = {}
+    for row in rows:
+        role = role_of(row)
+        key = (size_of(row), row["curve"])
+        if role in ("lattice", "continuum") and (role not in best or key > best[role][0]):
+            best[role] = (key, row["curve"])
+    if set(best) != {"lattice", "continuum"}:
+        return None
+    return best["lattice"][1], best["continuum"][1]
+
+
+def cor_summary(rows):
     """COR per velocity for each curve ('A R20', 'B 437': the table's curve column), and the
-    differences: `compare` = (first curve, second curve), and within each model that has
-    several curves, its lowest against its highest resolution.
+    differences: the lattice curve minus the continuum curve (compared_curves), and within each
+    model that has several curves, its lowest against its highest resolution. Keys name roles.
 
     The difference at high velocity is given over all velocities and over those where the
-    first curve stayed elastic (no inverted triangles): a continuum cannot deform plastically.
+    lattice curve stayed elastic (no inverted triangles): a continuum cannot deform plastically.
     """
     curves = defaultdict(dict)
     plastic = defaultdict(set)
@@ -38,51 +68,60 @@ def cor_summary(rows, compare=None):
             can_deform.add(row["model"])
         if is_plastic(row):
             plastic[row["curve"]].add(row["impact_velocity"])
+    roles = _one_model_per_role(((models.get(m).role, m) for m in by_model), "figure 1")
+    role = {model: name for name, model in roles.items()}
     summary = {"cor": {label: dict(sorted(c.items())) for label, c in sorted(curves.items())}}
-    for model in sorted(can_deform):
-        summary[f"model_{model.lower()}_plastic_at"] = sorted(
-            set().union(*(plastic[c] for c in by_model[model])))
+    for model in sorted(can_deform, key=role.get):
+        summary[f"{role[model]}_plastic_at"] = sorted(set().union(*(plastic[c] for c in by_model[model])))
+    compare = compared_curves(rows)
     if compare:
         first, second = compare
         a, b = curves[first], curves[second]
         shared = sorted(set(a) & set(b))
         high = [v for v in shared if v >= HIGH_VELOCITY]
-        name = f"{first.split()[0].lower()}_minus_{second.split()[0].lower()}"
+        name = "lattice_minus_continuum"
         summary[name] = {v: a[v] - b[v] for v in shared}
         summary[f"max_abs_{name}_high_velocity"] = max((abs(a[v] - b[v]) for v in high), default=None)
         summary[f"max_abs_{name}_high_velocity_elastic"] = max(
             (abs(a[v] - b[v]) for v in high if v not in plastic[first]), default=None)
-        summary[f"{first.split()[0].lower()}_{second.split()[0].lower()}_compared"] = [first, second]
-    for model, sizes in sorted(by_model.items()):
+        summary["lattice_continuum_compared"] = [first, second]
+    for model, sizes in sorted(by_model.items(), key=lambda item: role[item[0]]):
         if len(sizes) >= 2:
             ordered = sorted(sizes, key=sizes.get)
             low, high_res = curves[ordered[0]], curves[ordered[-1]]
             shared = sorted(set(low) & set(high_res))
             quantity = models.get(model).size_quantity
-            summary[f"max_abs_{quantity}_difference"] = max(abs(low[v] - high_res[v]) for v in shared)
+            summary[f"max_abs_{role[model]}_{quantity}_difference"] = max(abs(low[v] - high_res[v]) for v in shared)
     return summary
 
 
-def decomposition(rows, compare):
-    """A - B = (A - L) + (L - B) against v, from the figure-1 table: `compare` = (the lattice
-    curve A, the continuum curve B); L is model L's curve at A's radius. Per velocity the three
-    CORs, the three differences and the share (A - L) / (A - B) of the springs' nonlinearity;
-    None without a matching model L curve."""
+def decomposition(rows):
+    """lattice - continuum = (lattice - linearised) + (linearised - continuum) against v, from the
+    figure-1 table: the compared curves (compared_curves) and the linearised model's curve at the
+    lattice curve's radius. Per velocity the three CORs, the three differences and the share
+    (lattice - linearised) / (lattice - continuum) of the springs' nonlinearity; None without a
+    matching linearised curve."""
+    compare = compared_curves(rows)
+    if compare is None:
+        return None
     first, second = compare
     curves = defaultdict(dict)
-    radius = {}
+    radius, role, model = {}, {}, {}
     for row in rows:
         curves[row["curve"]][row["impact_velocity"]] = (row["cor"], is_plastic(row))
         radius[row["curve"]] = row.get("radius")
-    linear = next((c for c in curves if c.split()[0] == "L" and radius.get(c) == radius.get(first)), None)
-    if linear is None or first not in curves or second not in curves:
+        role[row["curve"]], model[row["curve"]] = role_of(row), row["model"]
+    linear = next((c for c in sorted(curves) if role[c] == "linearised" and radius.get(c) == radius.get(first)), None)
+    if linear is None:
         return None
     table = {}
     for v in sorted(set(curves[first]) & set(curves[linear]) & set(curves[second])):
         (a, plastic), (l, _), (b, _) = curves[first][v], curves[linear][v], curves[second][v]
-        table[v] = {"A": a, "L": l, "B": b, "A_minus_B": a - b, "A_minus_L": a - l, "L_minus_B": l - b,
-                    "nonlinear_share": (a - l) / (a - b) if a != b else None, "A_plastic": plastic}
-    return {"curves": [first, linear, second], "by_velocity": table}
+        table[v] = {"lattice": a, "linearised": l, "continuum": b, "lattice_minus_continuum": a - b,
+                    "lattice_minus_linearised": a - l, "linearised_minus_continuum": l - b,
+                    "nonlinear_share": (a - l) / (a - b) if a != b else None, "lattice_plastic": plastic}
+    return {"curves": [first, linear, second], "by_velocity": table,
+            "models": {"lattice": model[first], "linearised": model[linear], "continuum": model[second]}}
 
 
 def _radius_key(row):
@@ -153,47 +192,47 @@ def force_summary(rows):
 
 
 def a_vs_b_summary(rows):
-    """Per velocity: each lattice model at each radius, its linear extrapolation in 1/R to
-    R -> infinity, the continuum model at its paper settings, and the effect of each other
-    knob; wall stiffness as a R (a times R in the model's length unit). The gaps to the
-    continuum are the first radius series' (the config's first); every other lattice model's
-    (model L: A's network with linearised springs) has its own model_<m>_gap_* keys. Runs
-    are picked by their tags (series, knob, value), never by their settings."""
+    """Per velocity: each model of a radius series at each radius, its linear extrapolation in
+    1/R to R -> infinity and its gaps to the continuum (the continuum model at its paper
+    settings: its series varies nothing), and the effect of each other knob; wall stiffness as
+    a R (a times R in the model's length unit). Keys name the model's role ("lattice_by_radius",
+    "linearised_gap_extrapolated", "continuum"). Runs are picked by their tags (series, knob,
+    value), never by their settings."""
     by_v = defaultdict(lambda: defaultdict(dict))
     reference = variant_radius(rows)
-    lattice_models = []
-    continuum = None
+    _one_model_per_role(((role_of(r), r["model"]) for r in rows), "a_vs_b")
+    radius_series = []
     for row in sorted(rows, key=lambda r: r.get("tag_series") or 0):
-        v, knob, m = row["impact_velocity"], row["tag_knob"], row["model"].lower()
+        v, knob, role = row["impact_velocity"], row["tag_knob"], role_of(row)
         if knob == "radius":
-            if m not in lattice_models:
-                lattice_models.append(m)
-            by_v[v][f"radius_{m}"][_radius_key(row)] = row["cor"]
+            if role not in radius_series:
+                radius_series.append(role)
+            by_v[v][f"radius_{role}"][_radius_key(row)] = row["cor"]
         elif knob == "wall_decay":
-            by_v[v][f"model_{m}_by_wall_aR"][row["wall_decay"] * row["disk_radius"]] = row["cor"]
+            by_v[v][f"{role}_by_wall_aR"][row["wall_decay"] * row["disk_radius"]] = row["cor"]
         elif knob == "none":
-            continuum = m
-            by_v[v]["reference"] = row["cor"]
+            by_v[v][role] = row["cor"]
         else:
-            by_v[v][f"model_{m}_by_{knob}"][row[knob]] = row["cor"]
+            by_v[v][f"{role}_by_{knob}"][row[knob]] = row["cor"]
     summary = {}
     for v, knobs in sorted(by_v.items()):
-        b_value = knobs.get("reference", math.nan)
-        entry = {f"model_{continuum}": b_value, "variant_radius": reference}
-        for number, m in enumerate(lattice_models):
-            series = knobs.get(f"radius_{m}", {})
+        continuum = knobs.get("continuum", math.nan)
+        entry = {"continuum": continuum, "variant_radius": reference}
+        for role in radius_series:
+            series = knobs.get(f"radius_{role}", {})
             radii = sorted(series)
             inverse = 1 / np.array(radii, dtype=float)
             cors = np.array([series[r] for r in radii])
             slope, limit = np.polyfit(inverse, cors, 1) if len(radii) >= 2 else (math.nan, math.nan)
-            prefix = "" if number == 0 else f"model_{m}_"
-            entry |= {f"model_{m}_by_radius": dict(sorted(series.items())),
-                      f"model_{m}_extrapolated_R_to_infinity": float(limit),
-                      f"{prefix}gap_at_largest_radius": series[radii[-1]] - b_value if radii else None,
-                      f"{prefix}gap_extrapolated": float(limit - b_value)}
+            entry |= {f"{role}_by_radius": dict(sorted(series.items())),
+                      f"{role}_extrapolated_R_to_infinity": float(limit),
+                      f"{role}_gap_at_largest_radius": series[radii[-1]] - continuum if radii else None,
+                      f"{role}_gap_extrapolated": float(limit - continuum)}
         for name, values in sorted(knobs.items()):
-            if name.startswith("model_"):
+            if isinstance(values, dict) and not name.startswith("radius_"):
                 entry[name] = dict(sorted(values.items()))
+            elif name not in entry and not isinstance(values, dict):
+                entry[name] = values
         summary[v] = entry
     return summary
 

@@ -15,6 +15,7 @@ class LinearLatticeModel(SpringNetworkModel):
 
     name = "L"
     label = "model L"
+    role = "linearised"
     description = "model A's network with linearised springs (sparse velocity Verlet or normal modes, NumPy/SciPy)"
     knobs = (
         RADIUS,

@@ -22,6 +22,7 @@ class ModalModel(Model):
 
     name = "B"
     label = "model B"
+    role = "continuum"
     description = "Gerl-Zippelius modal continuum disk (NumPy/SciPy)"
     length_unit = "R"
     time_unit = "R / c"

@@ -4,7 +4,7 @@ A model says what it is (name, label), which knobs it has beyond the shared scen
 (each with a default, a type and a unit), its own time step and wall, how to check a scene,
 and how to run one: ``run(scene) -> diskimpact.record.ImpactResult``, with no file I/O.
 The CLI, the scene, the workflow and the analysis ask the registry; none of them branches on
-a model's name.
+a model's name: the analysis compares curves by the model's `role` (ROLES).
 
 Adding a model: write a folder (or module group) with a ``Model`` subclass instance in it and
 add one line to BUILTIN below, or call ``register(model)`` (tests do this).
@@ -28,6 +28,13 @@ BUILTIN = {
 }
 
 _registered = {}
+
+# What a model is to the analysis, which names its curves and summary keys by it: the discrete
+# disk (lattice), the same disk with every spring linearised (linearised: lattice minus linearised
+# is the springs' nonlinearity), the elastic continuum (continuum: linearised minus continuum is
+# the discreteness). A model with another role still gets its tables; only the comparisons that
+# need these three look for them.
+ROLES = ("lattice", "linearised", "continuum")
 
 
 @dataclass(frozen=True)
@@ -76,6 +83,7 @@ class Model:
     """The interface every model fills in; subclass it and set the class attributes.
 
     name, label         "A", "model A" (tables and figure legends use label)
+    role                what the analysis compares it as (ROLES, or a name of its own)
     description         one line for `diskimpact models`
     length_unit, time_unit  units of the model's own lengths and times ("d0", "R", ...)
     default_dt, default_wall_decay  the paper's settings, in time_unit and 1/length_unit
@@ -92,6 +100,7 @@ class Model:
 
     name = ""
     label = ""
+    role = ""
     description = ""
     length_unit = "R"
     time_unit = "R / c"
@@ -242,6 +251,8 @@ def register(model):
     """
     if not isinstance(model, Model) or not model.name or not model.name.isidentifier():
         raise TypeError(f"register needs a Model whose name is an identifier, got {model!r}")
+    if not model.role.isidentifier():
+        raise TypeError(f"model {model.name}: its role must be an identifier (one of {', '.join(ROLES)}, or its own)")
     others = {k.name: k for m in _registered.values() if m.name != model.name for k in m.knobs}
     for knob in model.knobs:
         if knob.name in RESERVED or not knob.name.isidentifier():

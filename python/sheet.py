@@ -121,11 +121,6 @@ class Sheet:
         scene = row.scene(row.seeds[0] if row.seeds else None)
         return scene.spec.curve_label(scene.to_dict())
 
-    def compared_curves(self, study):
-        """(first, last) curve of a study: the summary reports their difference."""
-        rows = self.select(study)
-        return self.curve(rows[0]), self.curve(rows[-1])
-
     def require_distinct_curves(self, study):
         """Refuse two rows of `study` that the analysis could not tell apart."""
         seen = {}

@@ -82,8 +82,6 @@ def run_args(wildcards):
 settle([OUT], runs=f"{OUT}/runs")
 COR = PROFILE["cor_vs_velocity"]
 SWEEP = PROFILE["temperature_sweep"]
-# The curves whose difference the figure-1 summary reports: the first entry minus the last.
-COMPARED = list(SHEET.compared_curves("cor_vs_velocity"))
 
 # Every record of the sheet, and the series and final configurations a table or figure reads
 # (rule all asks for each: see there).

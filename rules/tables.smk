@@ -56,11 +56,9 @@ rule summary:
         f"{OUT}/tables/summary.json",
     log:
         f"{OUT}/logs/tables/summary.log",
-    params:
-        compare=COMPARED,
     shell:
         "{ANALYSIS} summary {output:q} --cor {input.cor:q} --contact {input.contact:q} "
-        "--force {input.force:q} --avb {input.avb:q} --compare {params.compare:q} 2> {log:q}"
+        "--force {input.force:q} --avb {input.avb:q} 2> {log:q}"
 
 
 rule sweep_table:

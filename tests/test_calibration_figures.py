@@ -16,6 +16,7 @@ from diskimpact.calibration import COLUMNS, read_table
 class ToyModel(models.Model):
     name = "CalToy"
     label = "toy model"
+    role = "toy"
     default_dt = 0.01
     default_wall_decay = 100.0
     knobs = (models.Knob("toy_order", 4, "", "2 or 4", int, minimum=2, maximum=4),)

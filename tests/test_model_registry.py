@@ -25,6 +25,7 @@ class RigidDisk(models.Model):
 
     name = "RIGID"
     label = "rigid disk"
+    role = "rigid"
     description = "test-only: a rigid disk on the exponential wall"
     default_dt = 1e-4
     default_wall_decay = 500.0
@@ -109,6 +110,28 @@ def test_registered_model_goes_into_tables_and_summaries(rigid, tmp_path):
     assert "lowest_height" in results["columns"] and "mass" in results["columns"]
     cor = summary.cor_summary(rows)
     assert cor["cor"]["RIGID"][0.1] == pytest.approx(1.0, abs=1e-6)
+
+
+def test_the_analysis_compares_a_new_model_by_its_role(tmp_path):
+    """Registered as the continuum, the rigid disk is what the lattice curve is compared with: no
+    analysis names a model."""
+    class RigidContinuum(RigidDisk):
+        name = "RIGIDC"
+        role = "continuum"
+
+    models.register(RigidContinuum())
+    try:
+        paths = []
+        for v in (0.1, 0.2):
+            paths.append(tmp_path / f"v{v}.json")
+            run_impact(Scene(model="RIGIDC", impact_velocity=v), out=paths[-1])
+        rows = tables.RecordTable(paths).run().results["rows"]
+        lattice = [dict(r, model="A", curve="A R20", radius=20, cor=0.9) for r in rows]
+        result = summary.cor_summary(rows + lattice)
+        assert result["lattice_continuum_compared"] == ["A R20", "RIGIDC"]
+        assert result["lattice_minus_continuum"][0.2] == pytest.approx(-0.1, abs=1e-5)
+    finally:
+        models.unregister("RIGIDC")
 
 
 def test_registered_model_enters_the_scene_sheet(rigid):

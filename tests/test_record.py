@@ -18,6 +18,7 @@ class Broken(models.Model):
 
     name = "BROKEN"
     label = "broken"
+    role = "broken"
     default_dt = 1.0
     default_wall_decay = 1.0
     value = math.nan

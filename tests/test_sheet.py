@@ -131,10 +131,3 @@ def test_entries_the_analysis_could_not_tell_apart_are_refused(profiles, study, 
     quick[study][key] = entries
     with pytest.raises(SceneError, match=message):
         build_sheet(quick)
-
-
-def test_compared_curves_come_from_the_sheet(profiles):
-    assert build_sheet(profiles["paper"]).compared_curves("cor_vs_velocity") == ("A R20", "B 1189")
-    quick = yaml.safe_load(yaml.safe_dump(profiles["quick"]))
-    quick["cor_vs_velocity"]["models"][0] = {"model": "A", "radius": [5, 6]}
-    assert build_sheet(quick).compared_curves("cor_vs_velocity") == ("A R5", "B 437")

@@ -18,14 +18,17 @@ def row(model, v, cor, knob=None, **fields):
     return base
 
 
-def test_cor_summary_compares_model_a_with_the_largest_mode_count():
+def test_cor_summary_compares_the_largest_lattice_with_the_largest_continuum():
     rows = [row("A", 0.1, 0.96, radius=20), row("A", 0.2, 0.92, radius=20),
+            row("A", 0.1, 0.90, radius=10), row("L", 0.1, 0.95, radius=20),
             row("B", 0.1, 0.949, modes=437), row("B", 0.2, 0.887, modes=437),
             row("B", 0.1, 0.950, modes=1189), row("B", 0.2, 0.889, modes=1189)]
-    result = summary.cor_summary(rows, ("A R20", "B 1189"))
-    assert result["a_b_compared"] == ["A R20", "B 1189"]
-    assert result["max_abs_a_minus_b_high_velocity"] == pytest.approx(0.031)
-    assert result["max_abs_mode_count_difference"] == pytest.approx(0.002)
+    for order in (rows, rows[::-1]):   # whatever the order of the config
+        result = summary.cor_summary(order)
+        assert result["lattice_continuum_compared"] == ["A R20", "B 1189"]
+        assert result["max_abs_lattice_minus_continuum_high_velocity"] == pytest.approx(0.031)
+        assert result["max_abs_continuum_mode_count_difference"] == pytest.approx(0.002)
+        assert result["max_abs_lattice_radius_difference"] == pytest.approx(0.06)
 
 
 def test_a_vs_b_extrapolates_model_a_linearly_in_inverse_radius():
@@ -36,11 +39,12 @@ def test_a_vs_b_extrapolates_model_a_linearly_in_inverse_radius():
              row("A", 0.1, 0.95 + 0.4 / 20, "lattice_angle", radius=20),
              row("B", 0.1, 0.949, "none", modes=1189)]
     result = summary.a_vs_b_summary(rows)[0.1]
-    assert result["model_a_extrapolated_R_to_infinity"] == pytest.approx(0.95)
-    assert result["gap_extrapolated"] == pytest.approx(0.001)
+    assert result["lattice_extrapolated_R_to_infinity"] == pytest.approx(0.95)
+    assert result["lattice_gap_extrapolated"] == pytest.approx(0.001)
+    assert result["continuum"] == 0.949
     assert result["variant_radius"] == 20
-    assert result["model_a_by_wall_aR"] == {500.0: 0.97, 2000.0: 0.95 + 0.4 / 20}
-    assert result["model_a_by_lattice_angle"] == {0.0: 0.95 + 0.4 / 20, 30.0: 0.975}
+    assert result["lattice_by_wall_aR"] == {500.0: 0.97, 2000.0: 0.95 + 0.4 / 20}
+    assert result["lattice_by_lattice_angle"] == {0.0: 0.95 + 0.4 / 20, 30.0: 0.975}
 
 
 def test_a_vs_b_keeps_each_lattice_model_radius_series_apart():
@@ -50,11 +54,11 @@ def test_a_vs_b_keeps_each_lattice_model_radius_series_apart():
     for r in rows:
         r["tag_series"] = {"A": 1, "B": 2, "L": 3}[r["model"]]
     result = summary.a_vs_b_summary(rows)[0.1]
-    assert result["model_a_extrapolated_R_to_infinity"] == pytest.approx(0.95)
-    assert result["model_l_extrapolated_R_to_infinity"] == pytest.approx(0.94)
-    assert result["gap_extrapolated"] == pytest.approx(0.001)            # the first series', A's
-    assert result["model_l_gap_extrapolated"] == pytest.approx(-0.009)
-    assert result["model_l_by_radius"][40] == pytest.approx(0.945)
+    assert result["lattice_extrapolated_R_to_infinity"] == pytest.approx(0.95)
+    assert result["linearised_extrapolated_R_to_infinity"] == pytest.approx(0.94)
+    assert result["lattice_gap_extrapolated"] == pytest.approx(0.001)
+    assert result["linearised_gap_extrapolated"] == pytest.approx(-0.009)
+    assert result["linearised_by_radius"][40] == pytest.approx(0.945)
 
 
 def test_contact_time_summary_fits_every_radius():
@@ -78,10 +82,25 @@ def test_decomposition_splits_a_minus_b_into_nonlinearity_and_discreteness():
             row("L", 0.1, 0.959, radius=20), row("L", 0.25, 0.864, radius=20),
             row("L", 0.1, 0.93, radius=10),
             row("B", 0.1, 0.951, modes=1189), row("B", 0.25, 0.863, modes=1189)]
-    result = summary.decomposition(rows, ("A R20", "B 1189"))
+    result = summary.decomposition(rows)
     assert result["curves"] == ["A R20", "L R20", "B 1189"]
     at = result["by_velocity"][0.1]
-    assert at["A_minus_L"] + at["L_minus_B"] == pytest.approx(at["A_minus_B"])
+    assert at["lattice_minus_linearised"] + at["linearised_minus_continuum"] == pytest.approx(
+        at["lattice_minus_continuum"])
     assert at["nonlinear_share"] == pytest.approx(0.007 / 0.015)
-    assert result["by_velocity"][0.25]["A_plastic"] is True
-    assert summary.decomposition([r for r in rows if r["model"] != "L"], ("A R20", "B 1189")) is None
+    assert result["by_velocity"][0.25]["lattice_plastic"] is True
+    assert summary.decomposition([r for r in rows if r["model"] != "L"]) is None
+
+
+def test_two_models_of_one_role_are_refused_naming_both():
+    class Twin(type(models.get("B"))):
+        name = "TWIN"
+        label = "model B's twin"
+
+    models.register(Twin())
+    try:
+        rows = [row("A", 0.1, 0.96, radius=20), row("B", 0.1, 0.95, modes=437), row("TWIN", 0.1, 0.95, modes=437)]
+        with pytest.raises(ValueError, match="models B and TWIN both have the role 'continuum'"):
+            summary.cor_summary(rows)
+    finally:
+        models.unregister("TWIN")

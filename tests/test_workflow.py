@@ -111,7 +111,8 @@ def test_quick_profile_measures_the_static_law_and_the_decomposition(quick_resul
     decomposition = json.loads((quick_results / "tables" / "summary.json").read_text())["decomposition"]
     assert decomposition["curves"][1].startswith("L ")
     for entry in decomposition["by_velocity"].values():
-        assert entry["A_minus_L"] + entry["L_minus_B"] == pytest.approx(entry["A_minus_B"])
+        assert entry["lattice_minus_linearised"] + entry["linearised_minus_continuum"] == pytest.approx(
+            entry["lattice_minus_continuum"])
     sweep = read_rows(quick_results / "tables" / "temperature_sweep.csv")
     assert {row["model"] for row in sweep} == {"A", "B", "L"}
 

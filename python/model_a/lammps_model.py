@@ -35,6 +35,7 @@ class LatticeModel(SpringNetworkModel):
 
     name = "A"
     label = "model A"
+    role = "lattice"
     description = "triangular spring-network disk in LAMMPS (lammps_inputs/impact_A.lmp)"
     knobs = (
         RADIUS,
