@@ -28,11 +28,12 @@ CASES = [({"model": "A", "radius": 20}, v) for v in (0.01, 0.1, 0.2)] + [({"mode
 
 
 def best_of(scene, repeats, choice=None):
-    run_impact(scene, choice=choice)  # warm-up: imports, disk files, mode tables
+    chosen = None if choice is None else choice.to_dict()
+    run_impact(scene, tolerance=chosen)  # warm-up: imports, disk files, mode tables
     records = []
     for _ in range(repeats):
         started = time.perf_counter()
-        record = run_impact(scene, choice=choice)
+        record = run_impact(scene, tolerance=chosen)
         records.append((time.perf_counter() - started, record))
     seconds, record = min(records, key=lambda pair: pair[0])
     return seconds, record

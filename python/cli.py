@@ -27,6 +27,10 @@ from .record import output_paths
 from .scene import MAX_TEMPERATURE, MIN_VELOCITY, SHARED_FIELDS, Scene, SceneError, check_step_budget
 from .trajectory import check_every
 
+# The keys of a --scene job (sheet.Row.job writes them) and the flags it replaces.
+JOB_KEYS = ("scene", "tolerance", "tags", "seeds", "trajectory")
+SCENE_FLAGS = ("model", "velocity", "temperature", "seed", "dt", "wall_decay", "tolerance", "calibration", "tag",
+               "trajectory")
 EXIT_BAD_INPUT = 2
 EXIT_RUN_FAILED = 1
 MAX_SEEDS = 10_000  # seeds one sweep runs (the paper's sweeps take 10 a state)
@@ -45,13 +49,13 @@ def build_parser():
 
     impact = commands.add_parser("impact", help="run one impact and print its JSON record")
     _add_scene_arguments(impact)
-    impact.add_argument("--seed", type=int, default=1, help="seed of the internal motion (default 1)")
+    impact.add_argument("--seed", type=int, default=None, help="seed of the internal motion (default 1)")
     impact.add_argument("--out", type=Path, default=None,
                         help="write the record here (FILE.json); series and final state go beside it")
 
     sweep = commands.add_parser("sweep", help="run several seeds of one scene in one process")
     _add_scene_arguments(sweep)
-    sweep.add_argument("--seeds", type=_seed_list, required=True,
+    sweep.add_argument("--seeds", type=_seed_list, default=None,
                        help=f"e.g. 1-10 or 1,4,7: distinct seeds in 1 .. 2^31-1, at most {MAX_SEEDS}")
     sweep.add_argument("--out", required=True,
                        help="record path with {seed} in it, e.g. runs/v0.1_s{seed}.json")
@@ -96,10 +100,14 @@ def _add_movie_arguments(parser):
 
 
 def _add_scene_arguments(parser):
-    parser.add_argument("--model", required=True, help=f"one of {', '.join(models.names())} "
-                                                       "(`diskimpact models` lists them)")
-    parser.add_argument("--velocity", type=float, required=True, help="impact velocity v/c (> 0)")
-    parser.add_argument("--temperature", type=float, default=0.0, help="T/T0 (default 0)")
+    parser.add_argument("--scene", default=None, metavar="FILE",
+                        help="the whole job as JSON instead of the flags below (- reads stdin): "
+                             '{"scene": Scene.to_dict(), "tolerance": what --tolerance chose or null, "tags": {...}, '
+                             '"seeds": [...] (sweep), "trajectory": EVERY or null}; the workflow writes it')
+    parser.add_argument("--model", default=None, help=f"one of {', '.join(models.names())} "
+                                                      "(`diskimpact models` lists them)")
+    parser.add_argument("--velocity", type=float, default=None, help="impact velocity v/c (> 0)")
+    parser.add_argument("--temperature", type=float, default=None, help="T/T0 (default 0)")
     parser.add_argument("--dt", type=float, default=None,
                         help="time step in the model's time unit (default: the model's paper value)")
     parser.add_argument("--wall-decay", type=float, default=None,
@@ -175,11 +183,25 @@ def _shown(text, limit=60):
 
 
 def _scene(args, seed):
-    """(Scene, Choice or None): the scene the arguments describe, with the settings
-    --tolerance chose for it."""
+    """(Scene, the tolerance's choice as a record keeps it, or None): the scene the arguments
+    (or the --scene file) describe, with the settings --tolerance chose for it."""
+    if args.scene is not None:
+        scene, choice = Scene(**args.job["scene"]).with_(seed=seed), args.job["tolerance"]
+    else:
+        scene, choice = _scene_of_flags(args, seed)
+    check_step_budget(scene)
+    if args.trajectory is not None:
+        check_every(args.trajectory, scene.sample_every)
+    return scene, choice
+
+
+def _scene_of_flags(args, seed):
+    if args.model is None or args.velocity is None:
+        raise SceneError("give --model and --velocity (or the whole job as --scene FILE)")
     knobs = {name[len("knob_"):]: value for name, value in vars(args).items()
              if name.startswith("knob_") and value is not None}
-    scene = Scene(model=args.model, impact_velocity=args.velocity, temperature=args.temperature,
+    scene = Scene(model=args.model, impact_velocity=args.velocity,
+                  temperature=0.0 if args.temperature is None else args.temperature,
                   seed=seed, dt=args.dt, wall_decay=args.wall_decay, **knobs)
     if args.tolerance is None:
         if args.calibration is not None:
@@ -189,12 +211,10 @@ def _scene(args, seed):
         from . import tolerance
 
         explicit = set(knobs) | ({"dt"} if args.dt is not None else set())
-        scene, choice = tolerance.apply(scene, args.tolerance, explicit,
+        scene, chosen = tolerance.apply(scene, args.tolerance, explicit,
                                         args.calibration or tolerance.DEFAULT_TABLE,
                                         warn=seed == getattr(args, "first_seed", seed))
-    check_step_budget(scene)
-    if args.trajectory is not None:
-        check_every(args.trajectory, scene.sample_every)
+        choice = chosen.to_dict()
     return scene, choice
 
 
@@ -249,8 +269,43 @@ def _one_line(error):
     return " ".join(str(error).split())
 
 
+def _read_job(args):
+    """Read --scene (a file, or - for stdin) into args.job and take its tags, seeds and trajectory;
+    SceneError if a scene flag is given beside it (the file is the whole job)."""
+    if args.scene is None:
+        return
+    given = sorted(f"--{name.removeprefix('knob_').replace('_', '-')}" for name, value in vars(args).items()
+                   if (name in SCENE_FLAGS or name.startswith("knob_")) and value is not None and value != [])
+    if given:
+        raise SceneError(f"--scene holds the whole job: do not give {', '.join(given)} as well")
+    try:
+        text = sys.stdin.read() if args.scene == "-" else Path(args.scene).read_text()
+        job = json.loads(text)
+    except (OSError, UnicodeDecodeError, ValueError) as error:
+        raise SceneError(f"--scene {args.scene}: not a readable JSON job ({_one_line(error)})") from None
+    if not isinstance(job, dict) or not isinstance(job.get("scene"), dict):
+        raise SceneError(f"--scene {args.scene}: a job is a JSON object with a \"scene\" object")
+    unknown = sorted(set(job) - set(JOB_KEYS))
+    if unknown:
+        raise SceneError(f"--scene {args.scene}: unknown key {unknown[0]!r} (a job has {', '.join(JOB_KEYS)})")
+    job = {key: job.get(key) for key in JOB_KEYS}
+    if job["tolerance"] is not None and job["tolerance"].get("fallback"):
+        print(f"diskimpact: --tolerance {job['tolerance']['measure']}={job['tolerance']['tolerance']:g}: "
+              f"{job['tolerance']['note']}", file=sys.stderr)
+    args.job, args.tag, args.trajectory = job, list((job["tags"] or {}).items()), job["trajectory"]
+    if job["seeds"] is not None and getattr(args, "seeds", None) is None:
+        seeds = job["seeds"]
+        if not (isinstance(seeds, list) and all(type(s) is int for s in seeds) and seeds
+                and len(set(seeds)) == len(seeds) <= MAX_SEEDS):
+            raise SceneError(f"--scene {args.scene}: seeds must be a list of at most {MAX_SEEDS} distinct "
+                             f"integers, got {_shown(seeds)}")
+        args.seeds = seeds
+
+
 def _impact(args):
-    scene, choice = _scene(args, args.seed)
+    _read_job(args)
+    seed = args.job["scene"].get("seed", 1) if args.scene else (1 if args.seed is None else args.seed)
+    scene, choice = _scene(args, seed)
     out = args.out
     if out is not None:
         if out.suffix != ".json":
@@ -258,13 +313,16 @@ def _impact(args):
         _check_writable("--out", output_paths(out, args.trajectory is not None).values())
     elif args.trajectory is not None:
         raise SceneError("--trajectory writes FILE.dump beside the record: give --out FILE.json")
-    record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, choice=choice,
+    record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, tolerance=choice,
                         trajectory=args.trajectory)
     print(record.to_json())
     return 0
 
 
 def _sweep(args):
+    _read_job(args)
+    if args.seeds is None:
+        raise SceneError("give --seeds (or a --scene job with its seeds)")
     if "{seed}" not in args.out or not args.out.endswith(".json"):
         raise SceneError(f"--out must contain {{seed}} and end in .json, got {args.out!r}")
     args.first_seed = args.seeds[0]
@@ -274,7 +332,7 @@ def _sweep(args):
                                                        args.trajectory is not None).values()])
     for number, (scene, choice) in enumerate(scenes, 1):
         out = Path(args.out.replace("{seed}", str(scene.seed)))
-        record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, choice=choice,
+        record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, tolerance=choice,
                             trajectory=args.trajectory)
         print(json.dumps({"seed": scene.seed, "cor": record.cor, "record": str(out)}))
         print(f"[{number}/{len(scenes)}] seed {scene.seed}: COR {record.cor:.6f} "

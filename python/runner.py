@@ -7,10 +7,10 @@ from .record import build_record, staged_trajectory, write_outputs
 from .trajectory import TrajectoryError, TrajectoryRequest, check_every
 
 
-def run_impact(scene, out=None, tags=None, verbose=False, choice=None, trajectory=None):
+def run_impact(scene, out=None, tags=None, verbose=False, tolerance=None, trajectory=None):
     """Run `scene`; return its ImpactRecord, written to `out` (FILE.json, with FILE.npz and
     FILE.final.data beside it) when out is given. tags: study labels kept in the record;
-    choice: the diskimpact.tolerance.Choice that set the scene's settings, kept in the record;
+    tolerance: what --tolerance chose for the scene's settings (Choice.to_dict), kept in the record;
     trajectory: steps between the frames of a dump written beside the record (FILE.dump, see
     diskimpact.trajectory), None for none (the model then runs exactly as without it).
 
@@ -21,8 +21,7 @@ def run_impact(scene, out=None, tags=None, verbose=False, choice=None, trajector
     if trajectory is None:
         started = time.perf_counter()
         result = model.run(scene, verbose=verbose)
-        record = build_record(scene, result, time.perf_counter() - started, tags,
-                              None if choice is None else choice.to_dict())
+        record = build_record(scene, result, time.perf_counter() - started, tags, tolerance)
         if out is not None:
             write_outputs(record, result, Path(out))
         return record
@@ -38,7 +37,7 @@ def run_impact(scene, out=None, tags=None, verbose=False, choice=None, trajector
         result.settings = result.settings | {"trajectory_every": trajectory, "trajectory_frames": sites.frames,
                                              "trajectory_sites": sites.kind}
         result.units = result.units | {"trajectory_every": "steps", "trajectory_frames": "frames"}
-        record = build_record(scene, result, elapsed, tags, None if choice is None else choice.to_dict())
+        record = build_record(scene, result, elapsed, tags, tolerance)
         write_outputs(record, result, Path(out), trajectory=dump)
     finally:
         dump.unlink(missing_ok=True)

@@ -11,15 +11,14 @@ from dataclasses import dataclass, field
 import itertools
 import json
 from pathlib import Path
-import shlex
 
 from . import models
 from .paths import path_number
 from .scene import Scene, SceneError
 
-# Scene fields a config entry may set, with their command-line flags; knobs add their own.
-FIELD_FLAGS = {"velocity": "--velocity", "temperature": "--temperature", "seed": "--seed",
-               "dt": "--dt", "wall_decay": "--wall-decay"}
+# Scene fields a config entry may set beside the model's knobs; the config's `velocity` is the
+# scene's impact_velocity (the one place the two names meet).
+CONFIG_FIELDS = ("velocity", "temperature", "seed", "dt", "wall_decay")
 SCENE_NAMES = {"velocity": "impact_velocity"}
 
 
@@ -46,42 +45,28 @@ class Row:
             values["seed"] = seed
         return Scene(**values)
 
-    def cli_args(self, calibration=None):
-        """The `diskimpact impact|sweep` arguments (shell-quoted) that run this row;
-        calibration: the table --tolerance reads (the workflow's)."""
-        knobs = models.all_knobs()
-        words = ["--model", self.model]
-        for key, value in sorted(self.fields.items()):
-            if key == "model" or (key == "seed" and self.seeds is not None):
-                continue
-            words += [FIELD_FLAGS.get(key) or knobs[key].option, repr(value) if isinstance(value, float) else str(value)]
-        if self.seeds is not None:
-            words += ["--seeds", ",".join(str(s) for s in self.seeds)]
+    def job(self, calibration=None):
+        """What this row's job runs, as the JSON object `diskimpact impact|sweep --scene FILE` reads:
+        the scene (Scene.to_dict, for a group its first sample) with the settings --tolerance chose
+        from `calibration` (the table), what it chose (None: the fields' own settings), the tags,
+        the seeds of a group, the steps between trajectory frames (None: no trajectory)."""
+        scene = self.scene(self.seeds[0] if self.seeds else None)
+        choice = None
         if self.tolerance is not None:
-            words += ["--tolerance", self.tolerance]
-            if calibration is not None:
-                words += ["--calibration", str(calibration)]
-        if self.trajectory is not None:
-            words += ["--trajectory", str(self.trajectory)]
-        for key, value in sorted(self.tags.items()):
-            words += ["--tag", f"{key}={_tag_text(value)}"]
-        return shlex.join(words)
+            from . import tolerance
 
-
-def _tag_text(value):
-    """A tag value as the CLI reads it back with its type: numbers as JSON, other strings plain."""
-    if isinstance(value, str):
-        try:
-            json.loads(value)
-        except ValueError:
-            return value
-    return json.dumps(value)
-
+            explicit = set(self.fields) - {"model", "velocity", "temperature", "seed"}
+            scene, chosen = tolerance.apply(scene, self.tolerance, explicit, calibration or tolerance.DEFAULT_TABLE,
+                                            warn=False)
+            choice = chosen.to_dict()
+        return {"scene": scene.to_dict(), "tolerance": choice, "tags": dict(self.tags),
+                "seeds": None if self.seeds is None else list(self.seeds), "trajectory": self.trajectory}
 
 @dataclass
 class Sheet:
     rows: list = field(default_factory=list)
     calibration: object = None   # the table --tolerance reads; checked when it exists
+    jobs: dict = field(default_factory=dict, repr=False)   # (study, name) -> Row.job, made once
 
     def add(self, row):
         for other in self.rows:
@@ -96,19 +81,27 @@ class Sheet:
         try:
             for seed in row.seeds or (None,):
                 row.scene(seed)
-            allowed = set(FIELD_FLAGS) | {"model"} | {k.name for k in models.get(row.model).knobs}
+            allowed = set(CONFIG_FIELDS) | {"model"} | {k.name for k in models.get(row.model).knobs}
             unknown = sorted(set(row.fields) - allowed)
             if unknown:
                 raise SceneError(f"{unknown[0]!r} is a scene field the workflow does not set "
-                                 f"(it sets {', '.join(FIELD_FLAGS)} and the model's knobs)")
-            if row.tolerance is not None and self.calibration is not None and Path(self.calibration).exists():
-                from . import tolerance
-
-                explicit = set(row.fields) - {"model", "velocity", "temperature", "seed"}
-                tolerance.apply(row.scene(row.seeds[0] if row.seeds else None), row.tolerance, explicit,
-                                self.calibration, warn=False)
+                                 f"(it sets {', '.join(CONFIG_FIELDS)} and the model's knobs)")
+            if row.tolerance is None or (self.calibration is not None and Path(self.calibration).exists()):
+                self.jobs[(row.study, row.name)] = row.job(self.calibration)
         except SceneError as error:
             raise SceneError(f"config, study {row.study}, entry {row.fields}: {error}") from None
+
+    def job_json(self, study, name):
+        """The job of row (study, name) as one line of JSON: what the workflow pipes to
+        `diskimpact impact|sweep --scene -`. Its settings are chosen once, here."""
+        key = (study, name)
+        if key not in self.jobs:
+            row = self.get(study, name)
+            try:
+                self.jobs[key] = row.job(self.calibration)
+            except SceneError as error:
+                raise SceneError(f"config, study {study}, entry {row.fields}: {error}") from None
+        return json.dumps(self.jobs[key], sort_keys=True)
 
     def get(self, study, name):
         for row in self.rows:

@@ -72,9 +72,9 @@ def model_inputs(wildcards):
     return inputs + marks(records([row]))
 
 
-def run_args(wildcards):
-    """The command-line arguments of a row's job."""
-    return SHEET.get(wildcards.study, wildcards.name).cli_args(CALIBRATION_TABLE)
+def job_json(wildcards):
+    """A row's job as one line of JSON (diskimpact.sheet.Sheet.job_json), for --scene -."""
+    return SHEET.job_json(wildcards.study, wildcards.name)
 
 
 # A clean checkout's committed results get one file time, so that the order git wrote them in

@@ -1,4 +1,5 @@
-# One impact per job, one record per impact, for every model: the sheet row gives the arguments.
+# One impact per job, one record per impact, for every model: the sheet row gives the job (the
+# scene with its settings chosen, its tags), piped to --scene as one line of JSON.
 # -j2 keeps both cores busy; a cluster runs it unchanged.
 
 
@@ -12,12 +13,12 @@ rule impact:
     benchmark:
         f"{OUT}/benchmarks/{{study}}/{{name}}.tsv"
     params:
-        args=run_args,
+        job=job_json,
     threads: 1
     resources:
         runtime=120,
     shell:
-        "{DISKIMPACT} impact {params.args} --out {output.record:q} > /dev/null 2> {log:q}"
+        "printf '%s\\n' {params.job:q} | {DISKIMPACT} impact --scene - --out {output.record:q} > /dev/null 2> {log:q}"
 
 
 rule samples:
@@ -30,10 +31,10 @@ rule samples:
     benchmark:
         f"{OUT}/benchmarks/{{study}}/{{name}}.tsv"
     params:
-        args=run_args,
+        job=job_json,
         pattern=lambda wc: SAMPLE.format(study=wc.study, name=wc.name, seed="{seed}") + ".json",
     threads: 1
     resources:
         runtime=240,
     shell:
-        "{DISKIMPACT} sweep {params.args} --out {params.pattern:q} > /dev/null 2> {log:q}"
+        "printf '%s\\n' {params.job:q} | {DISKIMPACT} sweep --scene - --out {params.pattern:q} > /dev/null 2> {log:q}"

@@ -23,12 +23,12 @@ rule trajectory_impact:
     benchmark:
         f"{OUT}/benchmarks/trajectories/{{name}}.tsv"
     params:
-        args=lambda wc: SHEET.get("trajectories", wc.name).cli_args(CALIBRATION_TABLE),
+        job=lambda wc: SHEET.job_json("trajectories", wc.name),
     threads: 1
     resources:
         runtime=120,
     shell:
-        "{DISKIMPACT} impact {params.args} --out {output.record:q} > /dev/null 2> {log:q}"
+        "printf '%s\\n' {params.job:q} | {DISKIMPACT} impact --scene - --out {output.record:q} > /dev/null 2> {log:q}"
 
 
 rule trajectory_table:

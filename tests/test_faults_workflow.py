@@ -124,7 +124,6 @@ SAFE_UNQUOTED = {
     "PYTHON": "shlex.quote(sys.executable) in rules/common.smk",
     "DISKIMPACT": "{PYTHON} -m diskimpact.cli",
     "ANALYSIS": "{PYTHON} -m diskimpact.analysis",
-    "params.args": "Row.cli_args, shlex.join (tests/test_sheet.py parses it back)",
     "params.velocities": "numbers the strict schema checked",
     "params.high": "numbers the strict schema checked",
     "params.low": "numbers the strict schema checked",
@@ -132,7 +131,7 @@ SAFE_UNQUOTED = {
     "params.fraction": "a number the strict schema checked",
     "params.seed": "an integer the strict schema checked",
     "params.parts": "an integer the strict schema checked",
-    "wildcards.model": "constrained to A|L",
+    "wildcards.model": "constrained to the models that press (the registry)",
     "wildcards.radius": "constrained to digits",
     "wildcards.part": "constrained to digits",
 }

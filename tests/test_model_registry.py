@@ -144,7 +144,7 @@ def test_registered_model_enters_the_scene_sheet(rigid):
                "a_vs_b": {"velocities": [0.1], "series": []}}
     rows = build_sheet(profile).select("cor_vs_velocity")
     assert [r.name for r in rows] == ["RIGID_mass1_T0_v0.1_s1", "RIGID_mass2_T0_v0.1_s1"]
-    assert "--mass 2.0" in rows[1].cli_args()
+    assert rows[1].job()["scene"]["mass"] == 2.0
 
 
 def test_unknown_model_names_the_registered_ones():

@@ -1,16 +1,18 @@
 """The scene sheet: config.yaml's studies as one row per impact or sample group."""
 
+import json
 from pathlib import Path
-import shlex
 
 import pytest
 import yaml
 
-from diskimpact.cli import _scene, build_parser
+from diskimpact import paths, tolerance
+from diskimpact.cli import _read_job, _scene, build_parser
 from diskimpact.scene import SceneError
 from diskimpact.sheet import build_sheet, row_name
 
 ROOT = Path(__file__).resolve().parents[1]
+CALIBRATION = ROOT / paths.CALIBRATION_TABLE
 
 
 @pytest.fixture(scope="module")
@@ -67,19 +69,27 @@ def test_sweep_only_keys_are_refused_elsewhere(profiles, study, key, extra):
         build_sheet(profile)
 
 
-def test_command_line_of_a_row_runs_exactly_its_scene(profiles):
-    sheet = build_sheet(profiles["paper"])
+def test_the_job_of_a_row_runs_exactly_its_scene_with_the_settings_chosen_once(profiles, tmp_path):
+    sheet = build_sheet(profiles["paper"], CALIBRATION)
     for row in sheet.rows:
-        words = shlex.split(row.cli_args())
-        command = "sweep" if row.seeds else "impact"
-        if row.seeds:
-            words += ["--out", "x{seed}.json"]
-        args = build_parser().parse_args([command, *words])
-        seed = row.seeds[0] if row.seeds else args.seed
-        assert args.tolerance == row.tolerance
-        args.tolerance = None  # the scene before --tolerance chooses its step (tests/test_tolerance.py)
-        assert _scene(args, seed)[0] == row.scene(seed), row
-        assert dict(args.tag) == row.tags
+        job = json.loads(sheet.job_json(row.study, row.name))
+        path = tmp_path / "job.json"
+        path.write_text(json.dumps(job))
+        command = ["sweep", "--scene", str(path), "--out", "x{seed}.json"] if row.seeds else \
+            ["impact", "--scene", str(path)]
+        args = build_parser().parse_args(command)
+        _read_job(args)
+        for seed in row.seeds or (1,):
+            scene, choice = _scene(args, seed)
+            if row.tolerance is None:
+                assert scene == row.scene(seed) and choice is None, row
+            else:   # what --tolerance chooses, chosen at the sheet
+                chosen, expected = tolerance.apply(row.scene(seed), row.tolerance,
+                                                   set(row.fields) - {"model", "velocity", "temperature", "seed"},
+                                                   CALIBRATION, warn=False)
+                assert scene == chosen and choice == expected.to_dict(), row
+        assert dict(args.tag) == row.tags and args.trajectory == row.trajectory
+        assert getattr(args, "seeds", None) == (list(row.seeds) if row.seeds else None)
 
 
 def test_a_vs_b_rows_carry_knob_and_value(profiles):
@@ -114,8 +124,8 @@ def test_names_and_commands_do_not_depend_on_the_order_of_keys(profiles):
     quick = profiles["quick"]
     shuffled = yaml.safe_load(yaml.safe_dump(quick, sort_keys=True))
     before, after = build_sheet(quick).rows, build_sheet(shuffled).rows
-    assert sorted((r.study, r.name, r.cli_args()) for r in before) == \
-        sorted((r.study, r.name, r.cli_args()) for r in after)
+    assert sorted((r.study, r.name, json.dumps(r.job(CALIBRATION), sort_keys=True)) for r in before) == \
+        sorted((r.study, r.name, json.dumps(r.job(CALIBRATION), sort_keys=True)) for r in after)
 
 
 @pytest.mark.parametrize("study, key, entries, message", [
