@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 
 from . import defaults
-from .record import write_lammps_data
+from .lammps_data import write_lammps_data
 
 
 def write_disk_data(path, disk):
