@@ -1,0 +1,39 @@
+"""Which software and which source produced a record: its versions and its git commit."""
+
+import functools
+from pathlib import Path
+import platform
+import subprocess
+
+# What a record's commit vouches for: the code and the inputs of a run, not the results a run
+# rewrites (a paper rerun in a checkout changes committed results, not what made them).
+SOURCE_PATHS = ("python", "modal", "linear", "analysis", "lammps_inputs", "rules", "Snakefile", "config.yaml",
+                "schemas", "pyproject.toml")
+SOURCE_ROOT = Path(__file__).resolve().parents[2]  # python/record/provenance.py -> the checkout
+
+
+def software_versions(extra=None):
+    """Versions of what produced a record."""
+    import numpy
+    import scipy
+
+    from .. import __version__
+
+    versions = {"diskimpact": __version__, "python": platform.python_version(),
+                "numpy": numpy.__version__, "scipy": scipy.__version__}
+    versions.update(extra or {})
+    return versions
+
+
+@functools.cache
+def git_commit():
+    """The commit of the source tree, with '-dirty' if its code or inputs (SOURCE_PATHS) have
+    uncommitted changes; None outside git. Asked once per process."""
+    try:
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=SOURCE_ROOT, capture_output=True,
+                              text=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", *SOURCE_PATHS],
+                               cwd=SOURCE_ROOT, capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return head + ("-dirty" if dirty else "")
