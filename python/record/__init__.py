@@ -2,7 +2,7 @@
 (ImpactRecord, FILE.json, the same schema diskimpact.impact/2 for every model).
 
     types       the record's types, its schema name, its units tables
-    validation  what checks a result and a record
+    validation  what checks a result and a record (schemas/record.schema.json, then the rest)
     builder     build_record: a run's result -> its record
     files       the files of a record, written atomically; load_record reads one back
     provenance  which software and which commit produced a record
@@ -17,13 +17,13 @@ from .types import (CONFIGURATION_KEYS, OLD_SCHEMAS, RECORD_UNITS, REQUIRED_KEYS
                     SERIES_UNITS, SHARED_MEASURES, Configuration, ImpactRecord, ImpactResult, Measures,
                     RecordError, param_units)
 from .validation import (MAX_COMPRESSION, MAX_COR, MAX_WALL_SECONDS, check_result, measure_problems,
-                         record_problems)
+                         record_problems, record_schema, schema_problems)
 
 __all__ = [
     "CONFIGURATION_KEYS", "MAX_COMPRESSION", "MAX_COR", "MAX_WALL_SECONDS", "OLD_SCHEMAS", "RECORD_UNITS",
     "REQUIRED_KEYS", "SCHEMA", "SERIES_KEYS", "SERIES_UNITS", "SHARED_MEASURES", "SOURCE_PATHS",
     "Configuration", "ImpactRecord", "ImpactResult", "Measures", "RecordError",
     "build_record", "check_result", "git_commit", "load_record", "measure_problems", "output_paths",
-    "param_units", "record_problems", "series_arrays", "software_versions",
-    "staged_trajectory", "write_outputs",
+    "param_units", "record_problems", "record_schema", "schema_problems", "series_arrays",
+    "software_versions", "staged_trajectory", "write_outputs",
 ]

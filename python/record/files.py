@@ -94,9 +94,9 @@ def series_arrays(result):
 def load_record(path):
     """Read and check a record written by `write_outputs`; RecordError names the file.
 
-    Every field is checked (diskimpact.record.validation.record_problems): its type, numbers
-    finite and in range, the model registered, params a valid scene of it, and the parts the
-    tables and figures read present.
+    Every field is checked (diskimpact.record.validation.record_problems): the JSON Schema's
+    structure and kinds, then numbers finite and in range, the model registered, params a
+    valid scene of it, and the parts the tables and figures read present.
     """
     path = Path(path)
     try:

@@ -164,4 +164,4 @@ class ImpactRecord(Measures):
 
 
 # The keys every record has (a record may lack tolerance; schema is checked on its own, first).
-REQUIRED_KEYS = tuple(f.name for f in ImpactRecord.__dataclass_fields__.values() if f.name not in ("schema", "tolerance"))
+REQUIRED_KEYS = tuple(name for name in ImpactRecord.__dataclass_fields__ if name not in ("schema", "tolerance"))

@@ -1,13 +1,19 @@
 """What checks a run's result before it becomes a record, and a record when it is read back.
 
-The reader trusts nothing it reads: every field is checked (its type; every number finite;
-the measures in their ranges, measure_problems; the model registered; params a valid scene of
-it, with the units, derived wall strength, step budget and drift bound that scene implies; the
-parts the tables read present), and a failure is one short message; the reader names the
-file. A model's own settings and results are its business: they must be JSON scalars, each
-result with a unit, and whatever the model's tables read (plastic, work) must be there.
+The reader trusts nothing it reads. First the JSON Schema schemas/record.schema.json: the
+structure and the kind of every value (every key there, none unknown; numbers, strings,
+objects of JSON scalars or of strings, the model's part). Then what a schema cannot say: every
+number finite; the measures in their ranges (measure_problems); the model registered; params
+a valid scene of it, with the units, derived wall strength, step budget and drift bound that
+scene implies; the parts the tables read present. Each problem is one short message; the
+reader names the file. A model's own settings and results are its business: they must be
+JSON scalars, each result with a unit, and whatever the model's tables read (plastic, work)
+must be there.
 """
 
+import functools
+import importlib.resources
+import json
 import math
 import numbers
 
@@ -16,9 +22,9 @@ import numpy as np
 from .. import models
 from ..errors import InstabilityError
 from ..scene import Scene
-from .types import (OLD_SCHEMAS, RECORD_UNITS, REQUIRED_KEYS, SCHEMA, SERIES_KEYS, SHARED_MEASURES, ImpactRecord,
-                    param_units)
+from .types import OLD_SCHEMAS, RECORD_UNITS, SCHEMA, SERIES_KEYS, SHARED_MEASURES, ImpactRecord, param_units
 
+SCHEMA_PACKAGE, SCHEMA_FILE = "diskimpact.schemas", "record.schema.json"  # schemas/, shipped as package data
 # What a run can measure (builder and reader both refuse anything outside, see measure_problems).
 # COR > 1 is legitimate at T > 0 (internal energy turns into rebound; up to 1.65 is observed in
 # our sweeps); a rebound ten times faster than the impact is no coefficient of restitution.
@@ -26,9 +32,9 @@ MAX_COR = 10.0
 MAX_COMPRESSION = 1.0  # |h| / R: a centre of mass that moved by a radius has gone through the wall
 MAX_WALL_SECONDS = 1e8  # three years: no impact of ours runs that long
 SHOWN_CHARACTERS = 60  # of a bad value in a message: a message stays one short line
-OBJECT_FIELDS = ("params", "derived", "param_units", "tags", "specific", "versions", "outputs", "units")
-JSON_SCALARS = (str, int, float, bool, type(None))  # a tag, a model's setting or result: one table cell
-VERSIONED = ("diskimpact", "python", "numpy", "scipy")  # what software_versions always names
+SHOWN_SCHEMA_PROBLEMS = 3  # the rest is counted
+TYPE_NAMES = {"object": "an object", "array": "an array", "string": "a string", "number": "a number",
+              "integer": "an integer", "boolean": "true or false", "null": "null"}
 
 
 def measure_problems(values):
@@ -82,7 +88,17 @@ def check_result(scene, result):
 
 
 def record_problems(data):
-    """What is wrong with a parsed record (any JSON value), as one-line messages; [] if nothing."""
+    """What is wrong with a parsed record (any JSON value), as one-line messages; [] if nothing.
+
+    Each step runs only if the one before found nothing: the schema name, the JSON Schema
+    (structure and kinds), the values (finite, in range, named as the model names them), the
+    scene they build.
+    """
+    return _schema_name_problems(data) or schema_problems(data) or _value_problems(data)
+
+
+def _schema_name_problems(data):
+    """A message if `data` is no record of this diskimpact's schema at all."""
     if not isinstance(data, dict):
         return [f"not an impact record (a JSON {type(data).__name__}); rebuild it"]
     schema = data.get("schema")
@@ -92,24 +108,101 @@ def record_problems(data):
                 "or run its scene again with `diskimpact impact`"]
     if schema != SCHEMA:
         return [f"unknown record schema {shown(schema)} (expected {SCHEMA})"]
-    missing = [key for key in REQUIRED_KEYS if key not in data]
+    return []
+
+
+# ---- the JSON Schema ------------------------------------------------------------------------------
+
+def record_schema():
+    """The JSON Schema of a record (schemas/record.schema.json), parsed."""
+    return json.loads(importlib.resources.files(SCHEMA_PACKAGE).joinpath(SCHEMA_FILE).read_text())
+
+
+def schema_problems(data):
+    """What the JSON Schema finds wrong with `data`, as messages naming the key: a missing
+    top-level key alone (the rest follows from it), else the first SHOWN_SCHEMA_PROBLEMS."""
+    errors = list(_validator().iter_errors(data))
+    missing = [error for error in errors if error.validator == "required" and not error.absolute_path]
     if missing:
-        return [f"not an impact record, missing {', '.join(missing)}"]
-    unknown = sorted(set(data) - set(ImpactRecord.__dataclass_fields__))
-    if unknown:
-        return [f"not a {SCHEMA} record, unknown field {shown(unknown[0])}"]
-    return _field_problems(data)
+        return [_schema_message(missing[0])]
+    messages = list(dict.fromkeys(_schema_message(error) for error in errors))  # one per missing key: once
+    if len(messages) > SHOWN_SCHEMA_PROBLEMS:
+        messages[SHOWN_SCHEMA_PROBLEMS:] = [f"and {len(messages) - SHOWN_SCHEMA_PROBLEMS} more"]
+    return messages
 
 
-def _field_problems(data):
-    """What is wrong with the fields of a record (a dict with every REQUIRED_KEYS key), as messages."""
+@functools.cache
+def _validator():
+    """A validator of record_schema(), its $refs replaced by their definitions: jsonschema looks
+    a $ref up at every use, which made checking a record 2.5 times slower. Imported here: a run
+    that writes a record never reads one, and does not pay for jsonschema's import."""
+    import jsonschema
+
+    schema = record_schema()
+    return jsonschema.Draft202012Validator(_inlined(schema, schema["$defs"]))
+
+
+def _inlined(node, definitions):
+    """`node` with each {"$ref": "#/$defs/NAME", ...} replaced by that definition and the
+    keywords beside the $ref (the record schema's definitions refer to no other)."""
+    if isinstance(node, list):
+        return [_inlined(item, definitions) for item in node]
+    if not isinstance(node, dict):
+        return node
+    if "$ref" in node:
+        beside = {key: value for key, value in node.items() if key != "$ref"}
+        definition = definitions[node["$ref"].removeprefix("#/$defs/")]
+        if (set(beside) & set(definition)) - {"title", "description"}:
+            raise ValueError(f"record schema: {node['$ref']} and a keyword beside it say the same thing")
+        node = definition | beside
+    return {key: _inlined(value, definitions) for key, value in node.items() if key != "$defs"}
+
+
+def _schema_message(error):
+    """One jsonschema ValidationError as a message that names the key."""
+    where = _where(error.absolute_path)
+    if error.validator == "required":
+        missing = _listed([key for key in error.validator_value if key not in error.instance])
+        return f"{where} lacks {missing}" if where else f"not an impact record, missing {missing}"
+    if error.validator == "additionalProperties":
+        unknown = shown(sorted(set(error.instance) - set(error.schema.get("properties", {})))[0])
+        return f"{where} has an unknown field {unknown}" if where else f"not a {SCHEMA} record, unknown field {unknown}"
+    if error.validator == "type":
+        kinds = [error.validator_value] if isinstance(error.validator_value, str) else error.validator_value
+        wanted = error.schema.get("title") or _listed([TYPE_NAMES[kind] for kind in kinds], "or")
+        return f"{where} must be {wanted}, got {shown(error.instance)}"
+    return f"{where or 'the record'}: {cut(error.message)}"
+
+
+def _where(path):
+    """A key path as messages write it: specific.B.units, tolerance.calibrated_velocities[0]."""
+    text = ""
+    for part in path:
+        text += f"[{part}]" if isinstance(part, int) else f".{part}" if text else str(part)
+    return cut(text)
+
+
+def _listed(names, last="and"):
+    """'a', 'a and b', 'a, b and c'."""
+    return names[0] if len(names) == 1 else f"{', '.join(names[:-1])} {last} {names[-1]}"
+
+
+# ---- what a schema cannot say ---------------------------------------------------------------------
+
+def _value_problems(data):
+    """What is wrong with the values of a record the JSON Schema passed."""
     try:
         spec = models.get(data["model"])
-    except (models.SceneError, TypeError):
+    except models.SceneError:
         return [f"model must be one of {', '.join(models.names())}, got {shown(data['model'])}"]
-    problems = [f"{name} must be an object" for name in OBJECT_FIELDS if not isinstance(data[name], dict)]
-    if problems:
-        return problems
+    problems = (_number_problems(data) + _naming_problems(data, spec)
+                + _specific_problems(data["specific"], spec.name))
+    return problems or _scene_problems(data, spec)
+
+
+def _number_problems(data):
+    """Every number finite, the measures and the wall time in their ranges, the tolerance's bound > 0."""
+    problems = []
     non_finite = [where for where in _non_finite(data) if where not in SHARED_MEASURES + ("wall_seconds",)]
     if non_finite:
         problems.append(f"non-finite number at {cut(', '.join(non_finite))} (a record has none)")
@@ -117,57 +210,48 @@ def _field_problems(data):
     if not (_finite_real(data["wall_seconds"]) and 0 <= data["wall_seconds"] <= MAX_WALL_SECONDS):
         problems.append(f"wall_seconds must be a number in [0, {MAX_WALL_SECONDS:g}] s, "
                         f"got {shown(data['wall_seconds'])}")
+    tolerance = data.get("tolerance")
+    if tolerance is not None and not (_finite_real(tolerance["tolerance"]) and tolerance["tolerance"] > 0):
+        problems.append(f"tolerance.tolerance must be a number > 0, got {shown(tolerance['tolerance'])}")
+    return problems
+
+
+def _naming_problems(data, spec):
+    """The names a record gives must be its model's: the label, the units of its params and
+    of the measures; its outputs must be file names beside it."""
+    problems = []
     if data["model_label"] != spec.label:
         problems.append(f"model_label {shown(data['model_label'])} is not model {spec.name}'s ({spec.label!r})")
-    if not (data["commit"] is None or isinstance(data["commit"], str)):
-        problems.append(f"commit must be a string or null, got {shown(data['commit'])}")
-    problems += _mapping_problems("versions", data["versions"], str, "a string")
-    problems += _mapping_problems("tags", data["tags"], JSON_SCALARS, "a JSON scalar")
     units_now = param_units(spec)
     # a record made before a knob existed has neither the knob nor its unit: it ran the default
-    if not (isinstance(data["param_units"], dict)
-            and all(units_now.get(name) == unit for name, unit in data["param_units"].items())
+    if not (all(units_now.get(name) == unit for name, unit in data["param_units"].items())
             and all(name in data["param_units"] for name in data["params"] if name in units_now)):
         problems.append(f"param_units must be model {spec.name}'s units of its params")
-    absent = [name for name in VERSIONED if name not in data["versions"]]
-    if absent:
-        problems.append(f"versions lacks {', '.join(absent)}")
-    problems += _mapping_problems("outputs", data["outputs"], str, "a string")
     problems += [f"outputs.{role} {shown(name)} is not a file name beside the record"
                  for role, name in data["outputs"].items()
-                 if isinstance(name, str) and (not name or name in (".", "..") or "/" in name or "\\" in name)]
+                 if not name or name in (".", "..") or "/" in name or "\\" in name]
     if data["units"] != RECORD_UNITS:
         wrong = sorted(name for name in set(RECORD_UNITS) | set(data["units"])
                        if data["units"].get(name) != RECORD_UNITS.get(name))
         problems.append(f"units must be those of {SCHEMA} (differ: {cut(', '.join(wrong))})")
-    problems += _tolerance_problems(data.get("tolerance"))
-    problems += _specific_problems(data["specific"], spec.name)
-    return problems or _scene_problems(data, spec)
-
-
-def _specific_problems(specific, model):
-    """What is wrong with a record's `specific`: {model: {settings, results, units}}, every
-    setting and result a table cell (a JSON scalar), every result with its unit."""
-    section = specific.get(model)
-    if set(specific) != {model} or not (
-            isinstance(section, dict) and all(isinstance(section.get(k), dict) for k in ("settings", "results", "units"))):
-        return [f"specific must hold model {model}'s part only, with settings, results and units"]
-    problems = []
-    for part in ("settings", "results"):
-        problems += _mapping_problems(f"specific.{model}.{part}", section[part], JSON_SCALARS, "a JSON scalar")
-    problems += _mapping_problems(f"specific.{model}.units", section["units"], str, "a string")
-    unitless = sorted(set(section["results"]) - set(section["units"]))
-    if unitless:
-        problems.append(f"specific.{model}.units lacks {cut(', '.join(unitless))}")
     return problems
 
 
+def _specific_problems(specific, model):
+    """A record's `specific` must hold its model's part only (its shape is the schema's), and
+    every result must have its unit."""
+    if set(specific) != {model}:
+        return [f"specific must hold model {model}'s part only, with settings, results and units"]
+    unitless = sorted(set(specific[model]["results"]) - set(specific[model]["units"]))
+    return [f"specific.{model}.units lacks {cut(', '.join(unitless))}"] if unitless else []
+
+
 def _scene_problems(data, spec):
-    """What is wrong with a record whose fields have the right types: its params must build
+    """What is wrong with a record whose fields have the right values: its params must build
     the scene again, and its measures must be what that scene's run could have given."""
     params = data["params"]
-    if params.get("model") != spec.name:
-        return [f"params.model {shown(params.get('model'))} is not the record's model"]
+    if params["model"] != spec.name:
+        return [f"params.model {shown(params['model'])} is not the record's model"]
     try:
         scene = Scene(**params)
     except (models.SceneError, TypeError) as error:
@@ -178,8 +262,7 @@ def _scene_problems(data, spec):
     newer = {knob.name for knob in spec.knobs if knob.name != spec.size_knob} - set(params)
     if {k: v for k, v in rebuilt.items() if k not in newer} != params:
         problems.append("params are not those of the scene they build (a field changed type)")
-    if not math.isclose(_number_or_nan(data["derived"].get("wall_strength")), scene.wall_strength,
-                        rel_tol=1e-12):
+    if not math.isclose(_number_or_nan(data["derived"]["wall_strength"]), scene.wall_strength, rel_tol=1e-12):
         problems.append(f"derived.wall_strength must be wall_strength_ratio * wall_decay = {scene.wall_strength!r}")
     if data["steps"] > scene.max_steps:
         problems.append(f"steps {data['steps']} exceed the scene's max_steps {scene.max_steps}")
@@ -187,43 +270,18 @@ def _scene_problems(data, spec):
     if drift > scene.energy_drift_bound:
         problems.append(f"energy drift {drift:.3g} exceeds the scene's bound {scene.energy_drift_bound:g} "
                         "(such a run stops as unstable)")
-    if problems:
-        return problems
-    record = ImpactRecord(**data)
-    try:  # what the tables read of the model's own part
+    return problems or _table_part_problems(ImpactRecord(**data), spec)
+
+
+def _table_part_problems(record, spec):
+    """What the tables read of the model's own part must be there."""
+    try:
         spec.plastic(record.details)
         spec.work(record)
     except (KeyError, TypeError, ValueError) as error:
-        problems.append(f"specific.{spec.name} lacks what model {spec.name} reads "
-                        f"({type(error).__name__}: {cut(str(error))})")
-    return problems
-
-
-def _tolerance_problems(tolerance):
-    """What is wrong with a record's tolerance: null, or what --tolerance chose."""
-    if tolerance is None:
-        return []
-    if not isinstance(tolerance, dict):
-        return [f"tolerance must be an object or null, got {shown(tolerance)}"]
-    problems = []
-    if not isinstance(tolerance.get("measure"), str):
-        problems.append(f"tolerance.measure must be a string, got {shown(tolerance.get('measure'))}")
-    if not (_finite_real(tolerance.get("tolerance")) and tolerance["tolerance"] > 0):
-        problems.append(f"tolerance.tolerance must be a number > 0, got {shown(tolerance.get('tolerance'))}")
-    if not isinstance(tolerance.get("settings"), dict):
-        problems.append("tolerance.settings must be an object")
-    predicted = tolerance.get("predicted_error")
-    if not (predicted is None or _finite_real(predicted)):
-        problems.append(f"tolerance.predicted_error must be a number or null, got {shown(predicted)}")
-    return problems
-
-
-def _mapping_problems(name, mapping, kinds, kind_name):
-    """A message for the first entry of `mapping` whose value is not of `kinds` (JSON keys are strings)."""
-    wrong = [key for key, value in mapping.items() if not isinstance(value, kinds)]
-    if not wrong:
-        return []
-    return [f"{name}.{cut(wrong[0])} must be {kind_name}, got {shown(mapping[wrong[0]])}"]
+        return [f"specific.{spec.name} lacks what model {spec.name} reads "
+                f"({type(error).__name__}: {cut(str(error))})"]
+    return []
 
 
 def _non_finite(value):
@@ -241,6 +299,10 @@ def _non_finite(value):
     return sorted(found)
 
 
+def _finite_real(value):
+    return isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
+
+
 def _number_or_nan(value):
     return float(value) if _finite_real(value) else math.nan
 
@@ -252,9 +314,3 @@ def shown(value):
 
 def cut(text, limit=SHOWN_CHARACTERS):
     return text if len(text) <= limit else text[:limit - 3] + "..."
-
-
-
-
-def _finite_real(value):
-    return isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)

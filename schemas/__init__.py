@@ -1,0 +1,6 @@
+"""The JSON Schemas of config.yaml (config.schema.yaml) and of an impact record
+(record.schema.json), shipped as package data: importlib.resources.files("diskimpact.schemas").
+
+A regular package, not a namespace one: setuptools' editable install cannot import a namespace
+package mapped under a regular one (pypa/setuptools#4943).
+"""
