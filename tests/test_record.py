@@ -1,16 +1,25 @@
-"""Record v2: one builder for every model, units on every parameter, checked when read."""
+"""Record v2: one builder for every model, units on every parameter, checked when read (its
+structure against schemas/record.schema.json first)."""
 
+import importlib.resources
 import json
 import math
+import re
+from pathlib import Path
 
+import jsonschema
+from jsonschema.exceptions import best_match
 import numpy as np
 import pytest
 
 from diskimpact import models
 from diskimpact.errors import InstabilityError
 from diskimpact.impact import run_impact
-from diskimpact.record import SERIES_KEYS, Configuration, ImpactResult, RecordError, load_record
+from diskimpact.record import (REQUIRED_KEYS, SCHEMA, SERIES_KEYS, Configuration, ImpactRecord, ImpactResult,
+                               RecordError, load_record)
 from diskimpact.scene import Scene
+
+COMMITTED_RUNS = Path(__file__).resolve().parents[1] / "results" / "runs"
 
 
 class Broken(models.Model):
@@ -155,4 +164,88 @@ def test_reader_checks_the_parts_a_table_needs(model_b_record, tmp_path, change,
     bad = tmp_path / "bad.json"
     bad.write_text(json.dumps(data))
     with pytest.raises(RecordError, match=message):
+        load_record(bad)
+
+
+# ---- the JSON Schema -----------------------------------------------------------------------------
+
+def _record_schema():
+    """schemas/record.schema.json as the installed package finds it."""
+    return json.loads(importlib.resources.files("diskimpact.schemas").joinpath("record.schema.json").read_text())
+
+
+def _write_changed(source, tmp_path, keys, value=None, delete=False):
+    """A copy of the record at `source` with the value at `keys` (a key path) deleted or replaced."""
+    data = json.loads(source.read_text())
+    *parents, last = keys
+    holder = data
+    for key in parents:
+        holder = holder[key]
+    if delete:
+        del holder[last]
+    else:
+        holder[last] = value
+    path = tmp_path / "changed.json"
+    path.write_text(json.dumps(data))
+    return path
+
+
+def test_record_schema_is_a_draft_2020_12_schema_of_every_record_field():
+    schema = _record_schema()
+    jsonschema.Draft202012Validator.check_schema(schema)
+    assert schema["$schema"] == "https://json-schema.org/draft/2020-12/schema"
+    assert schema["properties"]["schema"] == {"const": SCHEMA}
+    assert set(schema["properties"]) == set(ImpactRecord.__dataclass_fields__)
+    assert set(schema["required"]) == set(REQUIRED_KEYS) | {"schema"}
+
+
+def test_every_committed_record_matches_the_schema():
+    validator = jsonschema.Draft202012Validator(_record_schema())
+    paths = sorted(COMMITTED_RUNS.glob("**/*.json"))
+    assert paths, f"no records under {COMMITTED_RUNS}"
+    records = {path: json.loads(path.read_text()) for path in paths}
+    wrong = [f"{path.relative_to(COMMITTED_RUNS)}: {best_match(validator.iter_errors(data)).message}"
+             for path, data in records.items() if not validator.is_valid(data)]
+    assert not wrong, wrong[:5]
+
+
+def test_the_record_the_builder_writes_matches_the_schema(model_b_record):
+    jsonschema.validate(json.loads(model_b_record.read_text()), _record_schema(), jsonschema.Draft202012Validator)
+
+
+@pytest.mark.parametrize("key", REQUIRED_KEYS)
+def test_reader_refuses_a_record_missing_a_key_and_names_it(model_b_record, tmp_path, key):
+    bad = _write_changed(model_b_record, tmp_path, [key], delete=True)
+    with pytest.raises(RecordError, match=f"^{re.escape(str(bad))}: not an impact record, missing {key}$"):
+        load_record(bad)
+
+
+@pytest.mark.parametrize("keys, message", [
+    (["params", "model"], "params lacks model"),
+    (["derived", "wall_strength"], "derived lacks wall_strength"),
+    (["specific", "B", "units"], "specific.B lacks units"),
+    (["versions", "numpy"], "versions lacks numpy"),
+    (["outputs", "series"], "outputs lacks series"),
+])
+def test_reader_refuses_a_part_missing_a_key_and_names_it(model_b_record, tmp_path, keys, message):
+    bad = _write_changed(model_b_record, tmp_path, keys, delete=True)
+    with pytest.raises(RecordError, match=f"^{re.escape(str(bad))}: {message}$"):
+        load_record(bad)
+
+
+@pytest.mark.parametrize("keys, value, message", [
+    (["cor"], "0.9", "cor must be a finite number, got '0.9'"),
+    (["steps"], "10", "steps must be a positive integer, got '10'"),
+    (["wall_seconds"], [1.0], r"wall_seconds must be a number, got \[1.0\]"),
+    (["params"], [], r"params must be an object, got \[\]"),
+    (["params", "radius"], {"R": 20}, "params.radius must be a JSON scalar, got {'R': 20}"),
+    (["tags", "study"], ["a"], r"tags.study must be a JSON scalar, got \['a'\]"),
+    (["specific", "B", "settings"], 5, "specific.B.settings must be an object, got 5"),
+    (["versions", "numpy"], 2, "versions.numpy must be a string, got 2"),
+    (["commit"], 5, "commit must be a string or null, got 5"),
+    (["tolerance"], "cor", "tolerance must be an object or null, got 'cor'"),
+])
+def test_reader_refuses_a_value_of_the_wrong_kind_and_names_its_key(model_b_record, tmp_path, keys, value, message):
+    bad = _write_changed(model_b_record, tmp_path, keys, value)
+    with pytest.raises(RecordError, match=f"^{re.escape(str(bad))}: {message}$"):
         load_record(bad)
