@@ -6,7 +6,7 @@ import shlex
 import numpy as np
 
 from .. import defaults
-from ..record import write_lammps_data
+from ..lammps_data import write_lammps_data
 from .deck import deck_word
 
 WALL_TABLE_POINTS = 8001            # linear table on [0, WALL_TABLE_RANGE] d0 (see write_wall_table)
