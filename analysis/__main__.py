@@ -24,6 +24,7 @@ from pathlib import Path
 import sys
 
 from . import calibration_figures, figures, series, static_summary, summary, tables, temperature, theory
+from .base import UnreadableRecord
 from .fits import contact_time_fit
 
 
@@ -135,7 +136,7 @@ def _figure6(args):
     p = record.params
     spec = models.get(record.model)
     corners = inverted_corners(final, triangles)
-    flipped = record.details.get("inverted_triangles")
+    flipped = record.results.get("inverted_triangles")
     title = (f"{spec.legend_label(p)}, $v$ = {p['impact_velocity']:g} c, "
              f"$T/T_0$ = {p['temperature']:g}, seed {p['seed']}: e = {record.cor:.3f}"
              + (f", {flipped} inverted triangles" if flipped is not None else ""))
@@ -219,7 +220,11 @@ def build_parser():
 
 def main(argv=None):
     args = build_parser().parse_args(argv)
-    args.func(args)
+    try:
+        args.func(args)
+    except UnreadableRecord as error:
+        print(f"diskimpact.analysis: error: {error}", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -7,14 +7,9 @@ from pathlib import Path
 from diskimpact.record import RecordError, load_record
 
 
-class UnreadableRecord(RecordError, SystemExit):
-    """A record the analysis cannot use. Caught, it is a RecordError like any other; uncaught,
-    it ends the command (`python -m diskimpact.analysis ...`) with its one-line message and
-    exit status 1, as SystemExit does, instead of a traceback."""
-
-    def __init__(self, message):
-        super().__init__(message)
-        self.code = f"diskimpact.analysis: error: {message}"
+class UnreadableRecord(RecordError):
+    """A record the analysis cannot use, the message naming the file; the command line
+    (`python -m diskimpact.analysis ...`) ends with it on one line and exit status 1."""
 
 
 def read_record(path):

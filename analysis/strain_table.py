@@ -159,7 +159,7 @@ def _summary(record, rows, compression):
     """The run's extremes and what the record itself says about its bonds."""
     column = lambda name: np.array([row[name] for row in rows])  # noqa: E731
     strongest = int(np.argmax(column("wall_force_share")))
-    details = record.details
+    results = record.results
     return {
         "model": record.model, "params": record.params, "frames": len(rows),
         "every": rows[1]["step"] - rows[0]["step"] if len(rows) > 1 else None,
@@ -169,8 +169,8 @@ def _summary(record, rows, compression):
         "smallest_area_change": float(column("min_area_change").min()),
         "largest_edge_strain": float(column("max_edge_strain").max()),
         "final_edge_strain": float(rows[-1]["max_edge_strain"]),
-        "record_max_bond_strain": details.get("max_bond_strain"),
-        "record_inverted_triangles": details.get("inverted_triangles"),
+        "record_max_bond_strain": results.get("max_bond_strain"),
+        "record_inverted_triangles": results.get("inverted_triangles"),
         "largest_inverted_triangles": int(column("inverted_triangles").max()),
         "widest_contact": float(column("contact_width").max()),
         "at_largest_force": {name: rows[strongest][name] for name in

@@ -36,14 +36,14 @@ class RecordTable(RecordAnalysis):
         row.update({name: getattr(record, name) for name in MEASURES})
         row["disk_radius"] = spec.disk_radius(record.params)
         row["temperature_points"] = record.settings.get("temperature_points")
-        plastic = spec.plastic(record.details)
+        plastic = spec.plastic(record.results)
         row["plastic"] = None if plastic is None else int(plastic)
         row["tolerance"] = record.tolerance_text
         row["predicted_error"] = (record.tolerance or {}).get("predicted_error")
-        clash = sorted(set(record.details) & set(row))
+        clash = sorted(set(record.results) & set(row))
         if clash:
             raise ValueError(f"{path}: model {record.model}'s result {clash[0]!r} has the name of a shared column")
-        row.update(record.details)
+        row.update(record.results)
         row.update({TAG_PREFIX + key: value for key, value in record.tags.items()})
         self.results["rows"].append(row)
 

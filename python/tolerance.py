@@ -38,6 +38,7 @@ import hashlib
 import math
 from pathlib import Path
 import sys
+from typing import NamedTuple
 
 from . import paths
 from .calibration import ERROR_COLUMNS, read_table
@@ -133,18 +134,65 @@ def _covers(spec, base_params, scene, tuned):
     return True
 
 
-def choose(scene, tolerance, table=DEFAULT_TABLE, safety=DEFAULT_SAFETY):
-    """The Choice for `scene` under `tolerance` (a Tolerance or its text)."""
-    from .scene import Scene
+class Candidate(NamedTuple):
+    """One calibrated setting that could run a scene: what it promises and what it costs.
+    Ordered by its predicted error first, so min(candidates) is the most accurate."""
 
+    predicted_error: float
+    cost: float              # wall seconds of a calibration run at that setting
+    base: str
+    ladder: str
+    settings: dict
+    velocities: list         # the calibrated v/c that bracket the scene's
+    temperature: float       # the calibrated T/T0 it holds for
+
+
+def choose(scene, tolerance, table=DEFAULT_TABLE, safety=DEFAULT_SAFETY):
+    """The Choice for `scene` under `tolerance` (a Tolerance or its text): the cheapest candidate
+    whose predicted error is within it, else the paper's settings and why."""
     if not isinstance(tolerance, Tolerance):
         tolerance = parse_tolerance(tolerance)
     rows, digest = _table(str(table))
-    spec = scene.spec
     common = {"tolerance": tolerance, "safety": safety, "table": str(table), "table_sha256": digest}
-    error_column = ERROR_COLUMNS[tolerance.measure]
-    candidates = []
-    reasons = []
+    candidates, reasons = _candidates(scene, rows, ERROR_COLUMNS[tolerance.measure], safety)
+    if not candidates:
+        note = ("no calibration covers this scene (" + "; ".join(reasons or ["no base for its model"])
+                + "): running at the paper's settings")
+        return Choice(settings={}, predicted_error=None, fallback=True, note=note, **common)
+    good = [c for c in candidates if c.predicted_error <= tolerance.error]
+    if not good:
+        return _unreachable(scene, tolerance, candidates, common)
+    best = min(good, key=lambda c: (c.cost, c.predicted_error))
+    what = "energy excursion" if best.temperature > 0 else "error"
+    note = (f"{_describe(best.settings)}: predicted {tolerance.measure} error {best.predicted_error:.2g} <= "
+            f"{tolerance.error:g} ({safety:g} x the calibrated {what} at v/c = "
+            f"{', '.join(f'{v:g}' for v in best.velocities)}, T/T0 = {best.temperature:g}; base {best.base})")
+    return Choice(settings=best.settings, predicted_error=best.predicted_error, fallback=False, note=note,
+                  base=best.base, ladder=best.ladder, calibrated_velocities=best.velocities,
+                  calibrated_temperature=best.temperature, **common)
+
+
+def _unreachable(scene, tolerance, candidates, common):
+    """The Choice where no candidate reaches the tolerance: ill-conditioned here (a plastic impact:
+    even the paper's settings are off the converged reference by more than it), so the paper's
+    settings, and say so."""
+    paper = [c for c in candidates if _is_default(scene.spec, c.settings)]
+    best = min(candidates)
+    note = (f"no calibrated setting reaches {tolerance} at v/c = {scene.impact_velocity:g}, "
+            f"T/T0 = {scene.temperature:g} (the most accurate, {_describe(best.settings)}, is predicted to "
+            f"{best.predicted_error:.2g}" + (f"; the paper's to {paper[0].predicted_error:.2g}" if paper else "")
+            + "): running at the paper's settings")
+    return Choice(settings={}, predicted_error=paper[0].predicted_error if paper else None, fallback=True,
+                  note=note, base=best.base, calibrated_velocities=best.velocities,
+                  calibrated_temperature=best.temperature, **common)
+
+
+def _candidates(scene, rows, error_column, safety):
+    """(the candidates of the nearest base that covers `scene`, why the other bases offer none)."""
+    from .scene import Scene
+
+    spec = scene.spec
+    candidates, reasons = [], []
     nearest = None  # the distance of the nearest covering base: only its candidates count
     for base in sorted({r["base"] for r in rows if r["model"] == scene.model}):
         mine = [r for r in rows if r["base"] == base]
@@ -159,57 +207,41 @@ def choose(scene, tolerance, table=DEFAULT_TABLE, safety=DEFAULT_SAFETY):
             continue
         if nearest is None or distance < nearest:
             nearest, candidates = distance, []
-        if scene.temperature > 0:
-            temperatures = sorted({r["temperature"] for r in tunable if r["temperature"] > 0})
-            above = [t for t in temperatures if t >= scene.temperature * (1 - 1e-12)]
-            if not above:
-                reasons.append(f"{base} is calibrated for T/T0 <= {max(temperatures, default=0):g}")
-                continue
-            calibrated_temperature = above[0]
+        found = _base_candidates(scene, base, tunable, error_column, safety)
+        if isinstance(found, str):
+            reasons.append(found)
         else:
-            calibrated_temperature = 0.0
-        at = [r for r in tunable if r["temperature"] == calibrated_temperature]
-        velocities = _bracket([r["impact_velocity"] for r in at], scene.impact_velocity)
-        if not velocities:
-            reasons.append(f"{base} at T/T0 = {calibrated_temperature:g} is calibrated for v/c in "
-                           f"[{min(r['impact_velocity'] for r in at):g}, {max(r['impact_velocity'] for r in at):g}]")
+            candidates += found
+    return candidates, reasons
+
+
+def _base_candidates(scene, base, tunable, error_column, safety):
+    """The candidates one covering base offers `scene` (its tunable rows), or why it offers none."""
+    if scene.temperature > 0:
+        temperatures = sorted({r["temperature"] for r in tunable if r["temperature"] > 0})
+        above = [t for t in temperatures if t >= scene.temperature * (1 - 1e-12)]
+        if not above:
+            return f"{base} is calibrated for T/T0 <= {max(temperatures, default=0):g}"
+        calibrated_temperature = above[0]
+    else:
+        calibrated_temperature = 0.0
+    at = [r for r in tunable if r["temperature"] == calibrated_temperature]
+    velocities = _bracket([r["impact_velocity"] for r in at], scene.impact_velocity)
+    if not velocities:
+        return (f"{base} at T/T0 = {calibrated_temperature:g} is calibrated for v/c in "
+                f"[{min(r['impact_velocity'] for r in at):g}, {max(r['impact_velocity'] for r in at):g}]")
+    if calibrated_temperature > 0:
+        return _thermal_candidates(scene.spec, base, at, velocities, calibrated_temperature, safety)
+    found = []
+    for ladder, settings_key in sorted({(r["ladder"], _key(r["settings"])) for r in at}, key=str):
+        needed = [r for r in at if r["ladder"] == ladder and _key(r["settings"]) == settings_key
+                  and r["impact_velocity"] in velocities]
+        if len(needed) != len(velocities) or any(r["status"] != "ok" or r[error_column] is None for r in needed):
             continue
-        if calibrated_temperature > 0:
-            candidates += _thermal_candidates(spec, base, at, velocities, calibrated_temperature, safety)
-            continue
-        for ladder, settings_key in sorted({(r["ladder"], _key(r["settings"])) for r in at}, key=str):
-            needed = [r for r in at if r["ladder"] == ladder and _key(r["settings"]) == settings_key
-                      and r["impact_velocity"] in velocities]
-            if len(needed) != len(velocities) or any(r["status"] != "ok" or r[error_column] is None for r in needed):
-                continue
-            cost = sum(r["wall_seconds"] for r in needed) / len(needed)
-            candidates.append((safety * max(r[error_column] for r in needed), cost, base, ladder,
+        cost = sum(r["wall_seconds"] for r in needed) / len(needed)
+        found.append(Candidate(safety * max(r[error_column] for r in needed), cost, base, ladder,
                                needed[0]["settings"], velocities, calibrated_temperature))
-    if not candidates:
-        note = ("no calibration covers this scene (" + "; ".join(reasons or ["no base for its model"])
-                + "): running at the paper's settings")
-        return Choice(settings={}, predicted_error=None, fallback=True, note=note, **common)
-    good = [c for c in candidates if c[0] <= tolerance.error]
-    if not good:
-        # ill-conditioned here (a plastic impact: even the paper's settings are off the converged
-        # reference by more than the tolerance): the paper's settings, and say so
-        paper = [c for c in candidates if _is_default(spec, c[4])]
-        best = min(candidates)
-        note = (f"no calibrated setting reaches {tolerance} at v/c = {scene.impact_velocity:g}, "
-                f"T/T0 = {scene.temperature:g} (the most accurate, {_describe(best[4])}, is predicted to "
-                f"{best[0]:.2g}" + (f"; the paper's to {paper[0][0]:.2g}" if paper else "")
-                + "): running at the paper's settings")
-        return Choice(settings={}, predicted_error=paper[0][0] if paper else None, fallback=True, note=note,
-                      base=best[2], calibrated_velocities=best[5], calibrated_temperature=best[6], **common)
-    predicted, cost, base, ladder, settings, velocities, calibrated_temperature = min(
-        good, key=lambda c: (c[1], c[0]))
-    what = "energy excursion" if calibrated_temperature > 0 else "error"
-    note = (f"{_describe(settings)}: predicted {tolerance.measure} error {predicted:.2g} <= {tolerance.error:g} "
-            f"({safety:g} x the calibrated {what} at v/c = {', '.join(f'{v:g}' for v in velocities)}, "
-            f"T/T0 = {calibrated_temperature:g}; base {base})")
-    return Choice(settings=settings, predicted_error=predicted, fallback=False, note=note, base=base,
-                  ladder=ladder, calibrated_velocities=velocities, calibrated_temperature=calibrated_temperature,
-                  **common)
+    return found
 
 
 def bias_bound(rows, order, reference):
@@ -261,7 +293,8 @@ def _thermal_candidates(spec, base, rows, velocities, temperature, safety):
                 cost = max(r["wall_seconds"] * r["value"] / value for r in finished) if finished else math.inf
             else:
                 cost = sum(r["wall_seconds"] for r in needed) / len(needed)
-            candidates.append((safety * prediction, cost, base, ladder, dict(settings), velocities, temperature))
+            candidates.append(Candidate(safety * prediction, cost, base, ladder, dict(settings), velocities,
+                                        temperature))
     return candidates
 
 

@@ -153,7 +153,7 @@ def test_a_table_of_a_bad_record_raises_a_record_error(good_data, tmp_path):
     bad = _write(tmp_path / "null.json", good_data)
     with pytest.raises(RecordError, match="null.json") as error:
         RecordTable([bad])
-    assert isinstance(error.value, UnreadableRecord) and error.value.code == f"diskimpact.analysis: error: {error.value}"
+    assert isinstance(error.value, UnreadableRecord)
 
 
 # ---- property: corrupted records --------------------------------------------------------------

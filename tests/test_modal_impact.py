@@ -26,7 +26,7 @@ def test_record_has_shared_schema(impact_437):
     record, prefix = impact_437
     data = json.loads(record.to_json())
     assert all(key in data for key in REQUIRED_KEYS)
-    assert record.model == "B" and "contact_time_lattice" not in record.details
+    assert record.model == "B" and "contact_time_lattice" not in record.results
     assert record.settings["mode_count"] == 424 and record.settings["n_max"] == 30
     assert record.settings["gap"] > 0 and record.settings["quadrature_points"] > 10
     assert 0.9 < record.cor < 1.0

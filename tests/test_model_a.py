@@ -99,7 +99,7 @@ def test_start_gap_is_far_enough(small_scene):
 def test_contact_time_and_compression_grow_with_radius(small_scene):
     small = run_impact(small_scene(radius=5, impact_velocity=0.1))
     large = run_impact(small_scene(radius=9, impact_velocity=0.1))
-    assert large.details["contact_time_lattice"] > small.details["contact_time_lattice"]
+    assert large.results["contact_time_lattice"] > small.results["contact_time_lattice"]
     assert 0 < small.max_compression < 0.5 and 0 < large.max_compression < 0.5
 
 
@@ -125,10 +125,10 @@ def test_outputs_written_beside_the_record(small_scene, tmp_path):
 def test_hot_fast_impact_deforms_plastically_and_cold_slow_one_does_not(small_scene):
     hot_fast = run_impact(small_scene(radius=8, impact_velocity=0.3, temperature=0.05, seed=1))
     cold_slow = run_impact(small_scene(radius=8, impact_velocity=0.01))
-    assert hot_fast.details["inverted_triangles"] > 0
-    assert hot_fast.details["shape_residual"] > 0.5
-    assert cold_slow.details["inverted_triangles"] == 0
-    assert cold_slow.details["shape_residual"] < 0.05
+    assert hot_fast.results["inverted_triangles"] > 0
+    assert hot_fast.results["shape_residual"] > 0.5
+    assert cold_slow.results["inverted_triangles"] == 0
+    assert cold_slow.results["shape_residual"] < 0.05
     assert hot_fast.cor < cold_slow.cor
 
 

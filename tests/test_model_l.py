@@ -90,7 +90,7 @@ def test_model_l_runs_through_the_command_line_and_the_record(tmp_path, capsys):
     record = load_record(out)
     assert record.model == "L" and record.settings["n_points"] == 61 and 0 < record.cor < 1
     assert json.loads(capsys.readouterr().out)["model_label"] == "model L"
-    assert "L" in models.names() and models.get("L").plastic(record.details) is None
+    assert "L" in models.names() and models.get("L").plastic(record.results) is None
     assert main(["impact", "--model", "L", "--velocity", "0.1", "--modes", "437"]) == 2
 
 

@@ -79,7 +79,7 @@ def test_registered_model_runs_through_the_cli_and_the_record(rigid, tmp_path, c
     assert printed["cor"] == record.cor == pytest.approx(1.0, abs=1e-6)
     assert record.params["mass"] == 2.0 and record.param_units["mass"] == "rho R^2"
     assert record.tags == {"study": "seam"}
-    assert record.details == {"lowest_height": pytest.approx(record.details["lowest_height"])}
+    assert record.results == {"lowest_height": pytest.approx(record.results["lowest_height"])}
     series = np.load(tmp_path / record.outputs["series"])
     assert set(series.files) >= {"time", "force", "energy", "final_positions", "triangles"}
     assert (tmp_path / record.outputs["final_data"]).read_text().startswith("LAMMPS data file")

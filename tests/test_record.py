@@ -65,7 +65,7 @@ def test_every_parameter_has_a_unit(model_b_record):
     record = load_record(model_b_record)
     assert set(record.params) - {"model"} <= set(record.param_units)
     assert record.param_units["dt"] == "R / c" and record.param_units["wall_decay"] == "1 / R"
-    assert set(record.details) <= set(record.specific["B"]["units"])
+    assert set(record.results) <= set(record.specific["B"]["units"])
 
 
 def test_series_keys_are_the_same_for_every_model(model_b_record, tmp_path):

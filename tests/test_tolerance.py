@@ -134,7 +134,7 @@ def test_the_record_keeps_the_choice_and_the_curve_label_ignores_it(table, tmp_p
     tuned, choice = tolerance.apply(scene(), "1e-4", (), table)
     assert tuned.dt == 6.4e-3
     record = run_impact(Scene(model="A", radius=4, impact_velocity=0.05, dt=tuned.dt), tmp_path / "r.json",
-                        choice=choice)
+                        tolerance=choice.to_dict())
     back = load_record(tmp_path / "r.json")
     assert back.tolerance["settings"] == choice.settings
     assert back.tolerance["predicted_error"] == choice.predicted_error

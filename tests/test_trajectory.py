@@ -121,7 +121,7 @@ def test_strain_table_has_a_row_per_frame_and_ends_at_the_records_bond_strain(mo
     assert [row["step"] for row in rows] == frame_steps(record.steps, EVERY)
     assert list(rows[0]) == list(COLUMNS)
     # the last frame is the record's final network: its largest bond strain, to single precision
-    assert summary["final_edge_strain"] == pytest.approx(record.details["max_bond_strain"], abs=2e-6)
+    assert summary["final_edge_strain"] == pytest.approx(record.results["max_bond_strain"], abs=2e-6)
     # during the impact the triangles compress far more than what is left at the end
     assert summary["largest_compression"]["min_strain"] < -summary["final_edge_strain"]
     assert summary["largest_edge_strain"] >= summary["final_edge_strain"]

@@ -12,7 +12,7 @@ def _tuned(folder, name, velocity, dt, error=1e-3, temperature=0.0, seed=1):
     scene = Scene(model="A", radius=4, impact_velocity=velocity, dt=dt, temperature=temperature, seed=seed)
     choice = Choice(tolerance=Tolerance("cor", error), settings={"dt": dt}, predicted_error=error / 2,
                     fallback=False, note="test")
-    run_impact(scene, folder / f"{name}.json", tags={"study": folder.name}, choice=choice)
+    run_impact(scene, folder / f"{name}.json", tags={"study": folder.name}, tolerance=choice.to_dict())
 
 
 @pytest.fixture

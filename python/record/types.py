@@ -152,7 +152,7 @@ class ImpactRecord(Measures):
         return self.specific[self.model]["settings"]
 
     @property
-    def details(self):
+    def results(self):
         """The model's own results (its part of `specific`)."""
         return self.specific[self.model]["results"]
 

@@ -275,7 +275,7 @@ def _scene_problems(data, spec):
 def _table_part_problems(record, spec):
     """What the tables read of the model's own part must be there."""
     try:
-        spec.plastic(record.details)
+        spec.plastic(record.results)
         spec.work(record)
     except (KeyError, TypeError, ValueError) as error:
         return [f"specific.{spec.name} lacks what model {spec.name} reads "
