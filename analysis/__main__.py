@@ -23,6 +23,8 @@ import json
 from pathlib import Path
 import sys
 
+from diskimpact.csv_files import read_csv, write_csv
+
 from . import calibration_figures, figures, series, static_summary, summary, tables, temperature, theory
 from .base import UnreadableRecord
 from .fits import contact_time_fit
@@ -30,12 +32,12 @@ from .fits import contact_time_fit
 
 def _table(args):
     results = tables.RecordTable(args.records).run().results
-    tables.write_csv(args.out, results["rows"], results["columns"])
+    write_csv(args.out, results["rows"], results["columns"])
 
 
 def _force_series(args):
     rows = series.ForceCompression(args.records).run().results["rows"]
-    tables.write_csv(args.out, rows, series.COLUMNS)
+    write_csv(args.out, rows, series.COLUMNS)
 
 
 def _theory(args):
@@ -44,46 +46,46 @@ def _theory(args):
              "hertz_contact_time": theory.hertz_contact_time(v),
              "quasistatic_elastic_contact_time": theory.quasistatic_impact(v).contact_time}
             for v in sorted(args.velocities)]
-    tables.write_csv(args.out, rows)
+    write_csv(args.out, rows)
 
 
 def _summary(args):
     result = {
-        "figure1": summary.cor_summary(tables.read_csv(args.cor)),
-        "decomposition": summary.decomposition(tables.read_csv(args.cor)),
-        "figure2": summary.force_summary(tables.read_csv(args.force)),
-        "figure3": summary.contact_time_summary(tables.read_csv(args.contact)),
-        "a_vs_b": summary.a_vs_b_summary(tables.read_csv(args.avb)),
+        "figure1": summary.cor_summary(read_csv(args.cor)),
+        "decomposition": summary.decomposition(read_csv(args.cor)),
+        "figure2": summary.force_summary(read_csv(args.force)),
+        "figure3": summary.contact_time_summary(read_csv(args.contact)),
+        "a_vs_b": summary.a_vs_b_summary(read_csv(args.avb)),
     }
     Path(args.out).write_text(json.dumps(_finite_or_null(result), indent=2) + "\n")
 
 
 def _figure1(args):
-    figures.figure_cor_vs_velocity(tables.read_csv(args.table), args.out)
+    figures.figure_cor_vs_velocity(read_csv(args.table), args.out)
 
 
 def _figure2(args):
-    static_rows = tables.read_csv(args.static) if args.static else None
-    figures.figure_force_vs_compression(tables.read_csv(args.table), args.out, static_rows)
+    static_rows = read_csv(args.static) if args.static else None
+    figures.figure_force_vs_compression(read_csv(args.table), args.out, static_rows)
 
 
 def _static_contact(args):
-    rows = [row for path in args.runs for row in tables.read_csv(path)]
-    tables.write_csv(args.out, rows)
+    rows = [row for path in args.runs for row in read_csv(path)]
+    write_csv(args.out, rows)
     Path(args.summary).write_text(json.dumps(_finite_or_null(static_summary.static_summary(rows)), indent=2) + "\n")
 
 
 def _figure3(args):
-    rows = tables.read_csv(args.table)
+    rows = read_csv(args.table)
     elastic = [r for r in rows if not summary.is_plastic(r)]
     fit = contact_time_fit([r["impact_velocity"] for r in elastic], [r["contact_time"] for r in elastic])
-    figures.figure_contact_time(rows, tables.read_csv(args.theory), fit, args.out)
+    figures.figure_contact_time(rows, read_csv(args.theory), fit, args.out)
 
 
 def _critical(args):
-    rows = tables.read_csv(args.sweep)
+    rows = read_csv(args.sweep)
     table, replicas = temperature.critical_table(rows, args.high)
-    tables.write_csv(args.out, table)
+    write_csv(args.out, table)
     names = temperature.models_in(rows)
     laws = {m: temperature.linear_law(table, replicas, m) for m in names}
     result = {
@@ -116,7 +118,7 @@ def _finite_or_null(value):
 
 
 def _figure4(args):
-    figures.figure_cor_vs_scaled_velocity(tables.read_csv(args.sweep), tables.read_csv(args.critical),
+    figures.figure_cor_vs_scaled_velocity(read_csv(args.sweep), read_csv(args.critical),
                                           args.out)
 
 
@@ -124,7 +126,7 @@ def _figure5(args):
     summary_ = json.loads(Path(args.summary).read_text())
     fits = {key[len("linear_law_model_"):]: value for key, value in summary_.items()
             if key.startswith("linear_law_model_")}
-    figures.figure_critical_velocity(tables.read_csv(args.critical), fits, args.out)
+    figures.figure_critical_velocity(read_csv(args.critical), fits, args.out)
 
 
 def _figure6(args):
@@ -146,7 +148,7 @@ def _figure6(args):
 
 def _figure7(args):
     decomposition = json.loads(Path(args.summary).read_text()).get("decomposition") if args.summary else None
-    figures.figure_a_vs_b(tables.read_csv(args.table), args.out, decomposition)
+    figures.figure_a_vs_b(read_csv(args.table), args.out, decomposition)
 
 
 def _calibration(args):
@@ -157,7 +159,7 @@ def _trajectory(args):
     from .strain_table import COLUMNS, trajectory_table  # MDAnalysis: loaded for this command only
 
     rows, summary_ = trajectory_table(args.record)
-    tables.write_csv(args.out, rows, COLUMNS)
+    write_csv(args.out, rows, COLUMNS)
     Path(args.summary).write_text(json.dumps(_finite_or_null(summary_), indent=2) + "\n")
 
 

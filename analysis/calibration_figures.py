@@ -25,9 +25,9 @@ import numpy as np
 
 from diskimpact import models, paths
 from diskimpact.calibration import read_table
+from diskimpact.csv_files import write_csv
 
 from .figures import STYLE, plt, save
-from .tables import write_csv
 
 LEVELS = (1e-3, 1e-5)
 ERROR_FLOOR = 1e-16          # a COR error of 0 (bit-identical to the reference) is drawn here

@@ -9,7 +9,6 @@ constant C of h = (F / (pi Y)) [ln(4 pi Y R / F) - C] (Hertz: 1 + ln(1 - sigma^2
 Gerl-Zippelius: 1 + sigma = 1.333 at sigma = 1/3).
 """
 
-import csv
 import json
 import math
 from pathlib import Path
@@ -18,6 +17,7 @@ import time
 import numpy as np
 
 from . import defaults
+from .csv_files import write_csv
 from .hertz import gerl_zippelius_compression, hertz_compression
 from .record import git_commit, software_versions
 
@@ -69,11 +69,7 @@ def measure(model, settings, loads, progress=None):
 def write_law(path, model, settings, loads, rows):
     """The rows as CSV at `path` and their provenance beside it (path with .json)."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=COLUMNS, restval="")
-        writer.writeheader()
-        writer.writerows(rows)
+    write_csv(path, rows, COLUMNS)
     meta = {"model": model.name, "radius": settings.get("radius"), "loads": loads, "columns": list(COLUMNS),
             "units": UNITS, "commit": git_commit(), "versions": software_versions(), **model.press_provenance()}
     path.with_suffix(".json").write_text(json.dumps(meta, indent=1) + "\n")

@@ -25,6 +25,7 @@ import statistics
 import sys
 
 from . import models
+from .csv_files import write_csv
 from .runner import run_impact
 from .record import load_record
 from .scene import Scene
@@ -155,12 +156,7 @@ def _paper_error_of(result):
 
 def write_table(parts, out):
     rows = summarise(parts)
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    with out.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=COLUMNS, restval="")
-        writer.writeheader()
-        writer.writerows(rows)
+    write_csv(out, rows, COLUMNS)
     return rows
 
 

@@ -9,7 +9,7 @@ import pytest
 from diskimpact import models
 from diskimpact.analysis import calibration_figures as calibration
 from diskimpact.analysis.__main__ import main
-from diskimpact.analysis.tables import read_csv
+from diskimpact.csv_files import read_csv
 from diskimpact.calibration import COLUMNS, read_table
 
 

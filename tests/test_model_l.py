@@ -163,7 +163,7 @@ def test_the_static_contact_of_the_linear_lattice_balances_the_load_and_is_linea
 
 def test_static_contact_law_models_a_and_l_agree_at_small_loads(tmp_path):
     """LAMMPS minimize on the nonlinear springs against Newton on the linear ones."""
-    from diskimpact.analysis.tables import read_csv
+    from diskimpact.csv_files import read_csv
 
     for model in ("A", "L"):
         assert main(["press", "--model", model, "--radius", "8", "--loads", "1e-4", "1e-2", "2",
