@@ -22,18 +22,17 @@ import tempfile
 
 from . import models, movie, paths
 from .errors import ContactNotOverError, InstabilityError, ModelError
+from .job import MAX_SEEDS, job_scene, read_job
 from .runner import run_impact
 from .record import output_paths
 from .scene import MAX_TEMPERATURE, MIN_VELOCITY, SHARED_FIELDS, Scene, SceneError, check_step_budget
 from .trajectory import check_every
 
-# The keys of a --scene job (sheet.Row.job writes them) and the flags it replaces.
-JOB_KEYS = ("scene", "tolerance", "tags", "seeds", "trajectory")
+# The flags a --scene job (diskimpact.job) replaces.
 SCENE_FLAGS = ("model", "velocity", "temperature", "seed", "dt", "wall_decay", "tolerance", "calibration", "tag",
                "trajectory")
 EXIT_BAD_INPUT = 2
 EXIT_RUN_FAILED = 1
-MAX_SEEDS = 10_000  # seeds one sweep runs (the paper's sweeps take 10 a state)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -186,7 +185,7 @@ def _scene(args, seed):
     """(Scene, the tolerance's choice as a record keeps it, or None): the scene the arguments
     (or the --scene file) describe, with the settings --tolerance chose for it."""
     if args.scene is not None:
-        scene, choice = Scene(**args.job["scene"]).with_(seed=seed), args.job["tolerance"]
+        scene, choice = job_scene(args.job, seed), args.job["tolerance"]
     else:
         scene, choice = _scene_of_flags(args, seed)
     check_step_budget(scene)
@@ -280,26 +279,16 @@ def _read_job(args):
         raise SceneError(f"--scene holds the whole job: do not give {', '.join(given)} as well")
     try:
         text = sys.stdin.read() if args.scene == "-" else Path(args.scene).read_text()
-        job = json.loads(text)
-    except (OSError, UnicodeDecodeError, ValueError) as error:
-        raise SceneError(f"--scene {args.scene}: not a readable JSON job ({_one_line(error)})") from None
-    if not isinstance(job, dict) or not isinstance(job.get("scene"), dict):
-        raise SceneError(f"--scene {args.scene}: a job is a JSON object with a \"scene\" object")
-    unknown = sorted(set(job) - set(JOB_KEYS))
-    if unknown:
-        raise SceneError(f"--scene {args.scene}: unknown key {unknown[0]!r} (a job has {', '.join(JOB_KEYS)})")
-    job = {key: job.get(key) for key in JOB_KEYS}
-    if job["tolerance"] is not None and job["tolerance"].get("fallback"):
-        print(f"diskimpact: --tolerance {job['tolerance']['measure']}={job['tolerance']['tolerance']:g}: "
-              f"{job['tolerance']['note']}", file=sys.stderr)
+    except (OSError, UnicodeDecodeError) as error:
+        raise SceneError(f"--scene {args.scene}: cannot read it ({_one_line(error)})") from None
+    job = read_job(text, f"--scene {args.scene}")
+    chosen = job["tolerance"] or {}
+    if chosen.get("fallback"):
+        print(f"diskimpact: --tolerance {chosen.get('measure')}={chosen.get('tolerance')}: {chosen.get('note')}",
+              file=sys.stderr)
     args.job, args.tag, args.trajectory = job, list((job["tags"] or {}).items()), job["trajectory"]
     if job["seeds"] is not None and getattr(args, "seeds", None) is None:
-        seeds = job["seeds"]
-        if not (isinstance(seeds, list) and all(type(s) is int for s in seeds) and seeds
-                and len(set(seeds)) == len(seeds) <= MAX_SEEDS):
-            raise SceneError(f"--scene {args.scene}: seeds must be a list of at most {MAX_SEEDS} distinct "
-                             f"integers, got {_shown(seeds)}")
-        args.seeds = seeds
+        args.seeds = job["seeds"]
 
 
 def _impact(args):

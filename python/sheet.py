@@ -13,6 +13,7 @@ import json
 from pathlib import Path
 
 from . import models
+from .job import make_job
 from .paths import path_number
 from .scene import Scene, SceneError
 
@@ -59,8 +60,7 @@ class Row:
             scene, chosen = tolerance.apply(scene, self.tolerance, explicit, calibration or tolerance.DEFAULT_TABLE,
                                             warn=False)
             choice = chosen.to_dict()
-        return {"scene": scene.to_dict(), "tolerance": choice, "tags": dict(self.tags),
-                "seeds": None if self.seeds is None else list(self.seeds), "trajectory": self.trajectory}
+        return make_job(scene, choice, self.tags, self.seeds, self.trajectory)
 
 @dataclass
 class Sheet:
