@@ -31,7 +31,7 @@ for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_name, "1")
 
 from diskimpact.runner import run_impact  # noqa: E402
-from diskimpact.modal import integrate, modes  # noqa: E402
+from diskimpact.modal import integrate, mode_tables, modes  # noqa: E402
 from diskimpact.record import git_commit, software_versions  # noqa: E402
 from diskimpact.scene import Scene  # noqa: E402
 
@@ -39,19 +39,19 @@ TARGET_SECONDS = 2.0  # one impact, table cached (issue 3)
 
 
 def table_cost(mode_count):
-    box = modes.paper_truncation(mode_count)
+    box = mode_tables.paper_truncation(mode_count)
     started = time.perf_counter()
     if box is not None:
         modes.build_table(1.0 / 3.0, box[0], float(box[1]))
     else:
-        modes.lowest_modes(mode_count, 1.0 / 3.0, use_cache=False)
+        mode_tables.lowest_modes(mode_count, 1.0 / 3.0, use_cache=False)
     build = time.perf_counter() - started
-    table = modes.select_modes(mode_count, 1.0 / 3.0)  # make sure the cache holds it
+    table = mode_tables.select_modes(mode_count, 1.0 / 3.0)  # make sure the cache holds it
     started = time.perf_counter()  # a read from the disk cache (select_modes keeps it after)
     if box is not None:
-        modes.mode_table(1.0 / 3.0, box[0], float(box[1]))
+        mode_tables.mode_table(1.0 / 3.0, box[0], float(box[1]))
     else:
-        modes.lowest_modes(mode_count, 1.0 / 3.0)
+        mode_tables.lowest_modes(mode_count, 1.0 / 3.0)
     return table, build, time.perf_counter() - started
 
 

@@ -33,7 +33,7 @@ for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import numpy as np  # noqa: E402
 
 from diskimpact import defaults  # noqa: E402
-from diskimpact.modal import hamiltonian, integrate, modes, rim  # noqa: E402
+from diskimpact.modal import hamiltonian, integrate, mode_tables, modes, rim  # noqa: E402
 from diskimpact.modal.modal_model import MODAL_WALL_DECAY  # noqa: E402
 from diskimpact.record import git_commit, software_versions  # noqa: E402
 
@@ -81,7 +81,7 @@ class Bounces:
 
 def toy_system(mode_count):
     """Model B's modes and wall (the paper's a, V0) with a window wide enough for the bounces."""
-    table = modes.select_modes(mode_count, defaults.POISSON_RATIO)
+    table = mode_tables.select_modes(mode_count, defaults.POISSON_RATIO)
     mass = hamiltonian.disk_mass()
     wall_decay = MODAL_WALL_DECAY
     speed = 1.5 * SPRING_FREQUENCY * DROP  # the window of a faster impact: a margin

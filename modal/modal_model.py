@@ -5,6 +5,7 @@ import math
 
 from .. import defaults
 from ..models import Knob, Model, SceneError
+from .modes import MAX_MODES
 from .schemes import INTEGRATORS
 
 # The paper's modal disk (Gerl & Zippelius 1999, as Hayakawa & Kuninaka 2001 ran it), in R and R/c.
@@ -12,7 +13,6 @@ MODAL_WALL_DECAY = 500.0            # a R
 MODAL_DT = 5.0e-3                   # R/c
 MODAL_MODES = 437                   # the paper's n <= 30, kR <= 30 box (1189: n, kR <= 50)
 
-MAX_MODES = 20_000   # a dense mode table beyond this is more memory than any scene needs
 # Rim quadrature entries (points x modes) one array of the wall force holds: 5e7 doubles = 400 MB.
 MAX_QUADRATURE_ENTRIES = 50_000_000
 

@@ -8,7 +8,7 @@ import numpy as np
 
 from .. import contact, defaults
 from ..record import Configuration, ImpactResult
-from . import hamiltonian, integrate, modes, rim, sites, thermal
+from . import hamiltonian, integrate, mode_tables, modes, rim, sites, thermal
 from .schemes import INTEGRATORS
 
 WINDOW_GROWTH = 2.0  # a window found too narrow is redone this much wider (at most pi/2)
@@ -22,9 +22,9 @@ def run_modal_impact(scene, verbose=False, table=None, dump=None):
     step 0, every dump.every steps and the last, and the ImpactResult's trajectory says what
     they are; None: no trajectory (the run is the same either way)."""
     selection = "given table" if table is not None else (
-        "paper box" if modes.paper_truncation(scene.modes) else "lowest frequencies")
+        "paper box" if mode_tables.paper_truncation(scene.modes) else "lowest frequencies")
     if table is None:
-        table = modes.select_modes(scene.modes, defaults.POISSON_RATIO)
+        table = mode_tables.select_modes(scene.modes, defaults.POISSON_RATIO)
     if verbose:
         print(f"model B: {len(table)} modes ({selection}), {scene.integrator}, dt = {scene.dt:g} R/c, "
               f"v = {scene.impact_velocity:g} c, T = {scene.temperature:g} T0: integrating", file=sys.stderr)

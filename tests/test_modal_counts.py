@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from diskimpact.modal import modes
+from diskimpact.modal import mode_tables, modes
 from diskimpact.scene import Scene, SceneError
 
 SIGMA = 1.0 / 3.0
@@ -11,12 +11,12 @@ SIGMA = 1.0 / 3.0
 
 @pytest.fixture(scope="module")
 def box30():
-    return modes.mode_table(SIGMA, 30, 31.0)
+    return mode_tables.mode_table(SIGMA, 30, 31.0)
 
 
 @pytest.fixture(scope="module")
 def box50():
-    return modes.mode_table(SIGMA, 50, 51.0)
+    return mode_tables.mode_table(SIGMA, 50, 51.0)
 
 
 def test_our_convention_counts_424_and_1166(box30, box50):
@@ -42,21 +42,21 @@ def test_natural_alternatives_miss_the_paper_counts(box30, box50):
 
 
 def test_paper_mode_counts_select_paper_boxes():
-    assert modes.paper_truncation(437) == (30, 30)
-    assert modes.paper_truncation(1189) == (50, 50)
-    table = modes.select_modes(437, SIGMA)
+    assert mode_tables.paper_truncation(437) == (30, 30)
+    assert mode_tables.paper_truncation(1189) == (50, 50)
+    table = mode_tables.select_modes(437, SIGMA)
     assert len(table) == 424 and table.n.max() == 30 and table.kr.max() <= 30.0
 
 
 def test_other_mode_counts_take_lowest_frequencies():
-    table = modes.select_modes(40, SIGMA)
+    table = mode_tables.select_modes(40, SIGMA)
     assert len(table) == 40
-    wider = modes.mode_table(SIGMA, 40, 15.0)
+    wider = mode_tables.mode_table(SIGMA, 40, 15.0)
     np.testing.assert_allclose(np.sort(table.kr), np.sort(wider.kr)[:40], rtol=1e-12)
 
 
 def test_unsupported_mode_count_rejected():
     with pytest.raises(SceneError, match="modes"):
-        modes.select_modes(modes.MAX_MODES + 1, SIGMA)
+        mode_tables.select_modes(mode_tables.MAX_MODES + 1, SIGMA)
     with pytest.raises(SceneError):
         Scene(model="B", impact_velocity=0.1, modes=0)

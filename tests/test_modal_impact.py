@@ -8,7 +8,7 @@ import pytest
 
 from diskimpact import hertz
 from diskimpact.runner import run_impact
-from diskimpact.modal import hamiltonian, modes, thermal
+from diskimpact.modal import hamiltonian, mode_tables, modes, thermal
 from diskimpact.record import REQUIRED_KEYS, load_record
 from diskimpact.scene import Scene, SceneError
 
@@ -51,7 +51,7 @@ def test_series_file_written_with_units(impact_437):
 def test_start_gap_makes_wall_energy_negligible():
     scene = Scene(model="B", impact_velocity=0.05, modes=40)
     record = run_impact(scene)
-    table = modes.select_modes(40, SIGMA)
+    table = mode_tables.select_modes(40, SIGMA)
     system = hamiltonian.build_system(table, scene.wall_decay, scene.wall_strength,
                                       record.settings["window_half_width"])
     start = hamiltonian.wall_energy(record.settings["start_height"], np.zeros(40), system)
@@ -99,7 +99,7 @@ def test_stiffer_wall_moves_indentation_toward_hertz():
 
 
 def test_thermal_modes_have_equipartition_energy():
-    table = modes.select_modes(60, SIGMA)
+    table = mode_tables.select_modes(60, SIGMA)
     system = hamiltonian.build_system(table, 500.0, 250.0, 0.5)
     q, p = thermal.thermal_modes(0.03, system, seed=7)
     energy = thermal.thermal_energy(0.03, system.mass)

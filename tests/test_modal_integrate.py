@@ -8,7 +8,7 @@ import pytest
 
 from diskimpact.runner import run_impact
 from diskimpact.errors import ContactNotOverError, InstabilityError
-from diskimpact.modal import hamiltonian, integrate, modes
+from diskimpact.modal import hamiltonian, integrate, mode_tables, modes
 from diskimpact.scene import Scene
 
 SIGMA = 1.0 / 3.0
@@ -16,7 +16,7 @@ SIGMA = 1.0 / 3.0
 
 @pytest.fixture(scope="module")
 def system():
-    table = modes.select_modes(40, SIGMA)
+    table = mode_tables.select_modes(40, SIGMA)
     return hamiltonian.build_system(table, 500.0, 250.0, 0.8)
 
 
@@ -214,7 +214,7 @@ def test_rk4_error_scales_with_fourth_order():
     """0.8 R/c of a contact (a = 100/R: the paper's a = 500/R is still pre-asymptotic here,
     halving dt there gives ratios ~30 at dt = 0.01 .. 0.0025, ~19 at 3e-4), against yoshida4
     at dt/64: the error falls 16-fold a halving."""
-    soft = hamiltonian.build_system(modes.select_modes(40, SIGMA), 100.0, 50.0, 0.8)
+    soft = hamiltonian.build_system(mode_tables.select_modes(40, SIGMA), 100.0, 50.0, 0.8)
     start = _start(soft, height=1.1)
     reference = _run_stepper("yoshida4", soft, 0.02 / 64, 0.8, start)
     errors = [_error(_run_stepper("rk4", soft, dt, 0.8, start), reference, soft) for dt in (0.02, 0.01, 0.005)]

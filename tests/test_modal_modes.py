@@ -8,7 +8,7 @@ import pytest
 from scipy.optimize import brentq
 from scipy.special import jn_zeros, jv, roots_legendre
 
-from diskimpact.modal import modes
+from diskimpact.modal import mode_tables, modes
 
 SIGMA = 1.0 / 3.0
 
@@ -179,13 +179,13 @@ def test_rim_amplitudes_match_shapes_at_rim(table):
 
 def test_mode_table_cache_round_trip(tmp_path, monkeypatch):
     monkeypatch.setenv("DISKIMPACT_CACHE", str(tmp_path))
-    first = modes.mode_table(SIGMA, 4, 6.0)
+    first = mode_tables.mode_table(SIGMA, 4, 6.0)
     files = list(tmp_path.glob("modes-*.npz"))
     assert len(files) == 1
-    again = modes.mode_table(SIGMA, 4, 6.0)
+    again = mode_tables.mode_table(SIGMA, 4, 6.0)
     np.testing.assert_array_equal(first.kr, again.kr)
     np.testing.assert_array_equal(first.amp_b, again.amp_b)
-    other = modes.mode_table(0.25, 4, 6.0)
+    other = mode_tables.mode_table(0.25, 4, 6.0)
     assert len(list(tmp_path.glob("modes-*.npz"))) == 2
     assert not np.allclose(other.kr[:3], first.kr[:3])
 
@@ -206,13 +206,13 @@ def test_modal_mass_matches_field_integral(table):
 
 def _fresh_cache(monkeypatch, folder):
     monkeypatch.setenv("DISKIMPACT_CACHE", str(folder))
-    return modes.cache_path(SIGMA, 4, 6.0)
+    return mode_tables.cache_path(SIGMA, 4, 6.0)
 
 
 @pytest.mark.parametrize("damage", ["garbage", "truncated", "flipped_value", "other_key"])
 def test_stale_or_corrupt_cache_entry_is_rebuilt_not_trusted(tmp_path, monkeypatch, damage):
     path = _fresh_cache(monkeypatch, tmp_path)
-    good = modes.mode_table(SIGMA, 4, 6.0)
+    good = mode_tables.mode_table(SIGMA, 4, 6.0)
     stored = dict(np.load(path))
     if damage == "garbage":
         path.write_bytes(b"not a table")
@@ -224,46 +224,46 @@ def test_stale_or_corrupt_cache_entry_is_rebuilt_not_trusted(tmp_path, monkeypat
         else:
             stored["key"] = np.array(str(stored["key"]).replace(f"v{modes.TABLE_VERSION}-", "v0-"))
         np.savez(path, **stored)
-    again = modes.mode_table(SIGMA, 4, 6.0)
+    again = mode_tables.mode_table(SIGMA, 4, 6.0)
     np.testing.assert_array_equal(again.kr, good.kr)
     np.testing.assert_array_equal(again.amp_a, good.amp_a)
     with np.load(path) as rewritten:  # replaced by a sound entry, no scratch file left
         np.testing.assert_array_equal(rewritten["kr"], good.kr)
-        assert str(rewritten["key"]) == modes.cache_key(SIGMA, 4, 6.0)
+        assert str(rewritten["key"]) == mode_tables.cache_key(SIGMA, 4, 6.0)
     assert [p.name for p in tmp_path.iterdir()] == [path.name]
 
 
 def test_cache_key_holds_every_input_and_the_code_version(tmp_path, monkeypatch):
     _fresh_cache(monkeypatch, tmp_path)
-    key = modes.cache_key(SIGMA, 4, 6.0)
-    assert modes.code_version() in key and f"v{modes.TABLE_VERSION}-src" in key
-    variants = {modes.cache_path(SIGMA, 4, 6.0), modes.cache_path(0.25, 4, 6.0),
-                modes.cache_path(SIGMA, 5, 6.0), modes.cache_path(SIGMA, 4, 6.5),
-                modes.cache_path(SIGMA, 4, 6.0, step=0.02)}
+    key = mode_tables.cache_key(SIGMA, 4, 6.0)
+    assert mode_tables.code_version() in key and f"v{modes.TABLE_VERSION}-src" in key
+    variants = {mode_tables.cache_path(SIGMA, 4, 6.0), mode_tables.cache_path(0.25, 4, 6.0),
+                mode_tables.cache_path(SIGMA, 5, 6.0), mode_tables.cache_path(SIGMA, 4, 6.5),
+                mode_tables.cache_path(SIGMA, 4, 6.0, step=0.02)}
     assert len(variants) == 5
     monkeypatch.setattr(modes, "TABLE_VERSION", modes.TABLE_VERSION + 1)
-    modes.code_version.cache_clear()
+    mode_tables.code_version.cache_clear()
     try:
-        assert modes.cache_key(SIGMA, 4, 6.0) != key
+        assert mode_tables.cache_key(SIGMA, 4, 6.0) != key
     finally:
         monkeypatch.undo()
-        modes.code_version.cache_clear()
+        mode_tables.code_version.cache_clear()
 
 
 def test_cache_folder_from_environment(tmp_path, monkeypatch):
     monkeypatch.delenv("DISKIMPACT_CACHE", raising=False)
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
-    assert modes.cache_dir() == tmp_path / "xdg" / "diskimpact"
+    assert mode_tables.cache_dir() == tmp_path / "xdg" / "diskimpact"
     monkeypatch.delenv("XDG_CACHE_HOME")
-    assert modes.cache_dir() == Path.home() / ".cache" / "diskimpact"
+    assert mode_tables.cache_dir() == Path.home() / ".cache" / "diskimpact"
     monkeypatch.setenv("DISKIMPACT_CACHE", str(tmp_path / "mine"))
-    assert modes.cache_dir() == tmp_path / "mine"
+    assert mode_tables.cache_dir() == tmp_path / "mine"
 
 
 def test_selected_table_is_kept_read_only_for_the_process():
-    first, again = modes.select_modes(40, SIGMA), modes.select_modes(40, SIGMA)
+    first, again = mode_tables.select_modes(40, SIGMA), mode_tables.select_modes(40, SIGMA)
     assert first is again
     with pytest.raises(ValueError):
         first.kr[0] = 0.0
-    fresh = modes.select_modes(40, SIGMA, use_cache=False)
+    fresh = mode_tables.select_modes(40, SIGMA, use_cache=False)
     np.testing.assert_array_equal(fresh.kr, first.kr)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from diskimpact.runner import run_impact
-from diskimpact.modal import hamiltonian, integrate, modes, rim
+from diskimpact.modal import hamiltonian, integrate, mode_tables, modes, rim
 from diskimpact.scene import Scene
 
 SIGMA = 1.0 / 3.0
@@ -13,7 +13,7 @@ WALL_DECAY, WALL_STRENGTH = 500.0, 250.0
 
 @pytest.fixture(scope="module")
 def table():
-    return modes.select_modes(60, SIGMA)
+    return mode_tables.select_modes(60, SIGMA)
 
 
 @pytest.fixture(scope="module")

@@ -9,7 +9,7 @@ import pytest
 from diskimpact import defaults
 from diskimpact.modal.modal_model import MODAL_DT
 from diskimpact.cli import main
-from diskimpact.modal import hamiltonian, integrate, modal_run as impact, modes, sites
+from diskimpact.modal import hamiltonian, integrate, modal_run as impact, mode_tables, modes, sites
 from diskimpact.trajectory import COLUMNS, TrajectoryRequest, frame_steps, read_frames
 
 MODES, VELOCITY, EVERY = 60, 0.1, 200
@@ -19,7 +19,7 @@ X, Y, VX, VY, PUSH = (COLUMNS.index(name) for name in ("x", "y", "vx", "vy", "v_
 
 @pytest.fixture(scope="module")
 def table():
-    return modes.select_modes(MODES, defaults.POISSON_RATIO)
+    return mode_tables.select_modes(MODES, defaults.POISSON_RATIO)
 
 
 @pytest.fixture(scope="module")
