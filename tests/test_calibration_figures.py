@@ -7,7 +7,7 @@ import math
 import pytest
 
 from diskimpact import models
-from diskimpact.analysis import calibration_figures as calibration
+from diskimpact.analysis import calibration_figures, calibration_tables
 from diskimpact.analysis.__main__ import main
 from diskimpact.csv_files import read_csv
 from diskimpact.calibration import COLUMNS, read_table
@@ -78,7 +78,7 @@ def outdir(table):
 
 
 def test_command_writes_figures_and_tables(outdir):
-    for name in calibration.OUTPUTS:
+    for name in calibration_figures.OUTPUTS:
         assert (outdir / name).stat().st_size > 0, name
 
 
@@ -98,16 +98,16 @@ def test_stability_table_reports_boundary_and_accuracy_limits(outdir):
 
 def test_paper_row_is_the_one_at_the_model_defaults(table):
     rows = read_table(table)
-    paper = [(r["ladder"], r["value"], r["impact_velocity"]) for r in rows if calibration.is_paper_row(r)]
+    paper = [(r["ladder"], r["value"], r["impact_velocity"]) for r in rows if calibration_tables.is_paper_row(r)]
     assert paper == [("dt", 0.01, 0.1), ("dt", 0.01, 0.3)]     # not toy_order 4 (at dt 0.04)
     row = rows[0] | {"settings": {"toy_order": 4}}
-    assert calibration.is_paper_row(row)
-    assert not calibration.is_paper_row(row | {"settings": {"integrator": "strang"}})
+    assert calibration_tables.is_paper_row(row)
+    assert not calibration_tables.is_paper_row(row | {"settings": {"integrator": "strang"}})
 
 
 def test_speedup_is_paper_cost_over_cheapest_within_level(table):
     rows = {(r["temperature"], r["impact_velocity"], r["level"]): r
-            for r in calibration.speedup_rows(read_table(table)) if not r["aggregate"]}
+            for r in calibration_tables.speedup_rows(read_table(table)) if not r["aggregate"]}
     at = rows[(0.0, 0.1, 1e-3)]
     assert at["cheapest_tunable_settings"] == json.dumps({"dt": 0.02, "toy_order": 2}, sort_keys=True)
     assert at["paper_wall_seconds"] == 2.0
@@ -123,7 +123,7 @@ def test_speedup_is_paper_cost_over_cheapest_within_level(table):
 
 
 def test_speedup_aggregate_is_geometric_mean_over_velocities(table):
-    lines = {(r["temperature"], r["level"]): r for r in calibration.speedup_rows(read_table(table)) if r["aggregate"]}
+    lines = {(r["temperature"], r["level"]): r for r in calibration_tables.speedup_rows(read_table(table)) if r["aggregate"]}
     assert set(lines) == {(0.0, 1e-3), (0.0, 1e-5)}          # T > 0 has no paper row: no line
     assert lines[(0.0, 1e-3)]["speedup_tunable"] == pytest.approx(math.sqrt(2.5 * 2.0))
     assert lines[(0.0, 1e-5)]["speedup_tunable"] == pytest.approx(math.sqrt(2.0 / 1.5 * 2.0 / 3.5))
@@ -131,9 +131,9 @@ def test_speedup_aggregate_is_geometric_mean_over_velocities(table):
 
 def test_pareto_front_keeps_only_undominated_points():
     points = [(1, 5), (2, 3), (2, 4), (3, 3), (4, 1), (0.5, 10), (5, 0), (6, 0), (4, 1)]
-    assert calibration.pareto_front(points) == [(0.5, 10), (1, 5), (2, 3), (4, 1), (5, 0)]
-    assert calibration.pareto_front([]) == []
+    assert calibration_figures.pareto_front(points) == [(0.5, 10), (1, 5), (2, 3), (4, 1), (5, 0)]
+    assert calibration_figures.pareto_front([]) == []
 
 
 def test_pareto_panels_pick_representative_velocities_and_one_warm_panel(table):
-    assert calibration.pareto_panels(read_table(table)) == [(0.0, 0.1), (0.0, 0.3), (0.05, 0.1)]
+    assert calibration_figures.pareto_panels(read_table(table)) == [(0.0, 0.1), (0.0, 0.3), (0.05, 0.1)]

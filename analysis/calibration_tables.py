@@ -1,0 +1,188 @@
+"""The calibration's tables, from the calibration table (diskimpact.calibration: one row per
+base, ladder value, T and v), and what a row of it says (finished, within a level, the paper's).
+
+    stability.csv   per base, dt ladder, T/T0 and v/c: the largest time step that finished, the
+                    smallest that stopped, and the largest dt up to which every ladder dt is
+                    within 1e-3 (and 1e-5) of the reference COR
+    speedup.csv     per base, T/T0, v/c and COR-error level: the cheapest row within the level
+                    (over the tunable ladders, and over all ladders), the paper settings' cost,
+                    and paper / cheapest; an aggregate line per base, T and level (geometric mean
+                    of the speed-ups over the velocities that have one)
+
+"The paper settings" are a row whose settings all equal the model's defaults (the registry's
+default_dt and knob defaults, with the base scene's own knobs, e.g. modes 1189, taken as given).
+Costs are wall seconds per impact; errors are absolute COR errors (T > 0: of sample means).
+"""
+
+from collections import defaultdict
+import json
+import math
+
+import numpy as np
+
+from diskimpact import models
+
+LEVELS = (1e-3, 1e-5)
+ERROR_FLOOR = 1e-16          # a COR error of 0 (bit-identical to the reference) is drawn here
+STOPPED = ("unstable", "not_over")
+STABILITY_COLUMNS = ("base", "model", "ladder", "temperature", "impact_velocity", "ladder_values",
+                     "largest_stable_dt", "smallest_failing_dt", "largest_dt_within_1e-3",
+                     "largest_dt_within_1e-5")
+SPEEDUP_COLUMNS = ("base", "model", "temperature", "impact_velocity", "level", "aggregate",
+                   "cheapest_tunable_ladder", "cheapest_tunable_settings", "cheapest_tunable_cor_error",
+                   "cheapest_tunable_cor_error_se", "cheapest_tunable_wall_seconds",
+                   "cheapest_ladder", "cheapest_settings", "cheapest_reference", "cheapest_cor_error",
+                   "cheapest_wall_seconds", "paper_ladder", "paper_cor_error", "paper_wall_seconds",
+                   "speedup_tunable", "speedup")
+
+
+
+
+# ---- what a row says -------------------------------------------------------------------------
+
+def has_finished(row):
+    """Every sample of the row finished (a failed reference does not say the row stopped)."""
+    if row["status"] == "ok":
+        return True
+    return row["status"] == "reference_failed" and row["finished"] == row["samples"]
+
+
+def has_stopped(row):
+    """A sample of the row stopped: unstable, or the contact was not over in time."""
+    return row["status"] in STOPPED or (row["status"] == "reference_failed" and row["finished"] < row["samples"])
+
+
+def within(row, level):
+    return has_finished(row) and row["cor_error"] is not None and row["cor_error"] <= level
+
+
+def paper_settings(row):
+    """The model's defaults (dt, wall decay, every knob), the base scene's own knobs over them."""
+    return models.get(row["model"]).paper_settings() | row["base_scene"]
+
+
+def is_paper_row(row):
+    """Whether every setting of the row is the model's default (a knob whose default is 'the
+    model's own rule', None, matches only None; a setting the model has no default for, never)."""
+    paper = paper_settings(row)
+    return all(name in paper and _same(paper[name], value) for name, value in row["settings"].items())
+
+
+def _same(a, b):
+    if models.is_number(a) and models.is_number(b):
+        return math.isclose(a, b, rel_tol=1e-12, abs_tol=0.0)
+    return a == b
+
+
+# ---- stability.csv ---------------------------------------------------------------------------
+
+def stability_rows(rows):
+    """One dict per (base, dt ladder, T, v) with STABILITY_COLUMNS (None: none such)."""
+    groups = defaultdict(list)
+    for row in rows:
+        if row["knob"] == "dt":
+            groups[(row["base"], row["ladder"], row["temperature"], row["impact_velocity"])].append(row)
+    table = []
+    for (base, ladder, temperature, velocity), group in sorted(groups.items()):
+        group.sort(key=lambda r: r["value"])
+        entry = {"base": base, "model": group[0]["model"], "ladder": ladder, "temperature": temperature,
+                 "impact_velocity": velocity, "ladder_values": len(group),
+                 "largest_stable_dt": max((r["value"] for r in group if has_finished(r)), default=None),
+                 "smallest_failing_dt": min((r["value"] for r in group if has_stopped(r)), default=None)}
+        for level in LEVELS:
+            entry[f"largest_dt_within_{level_text(level)}"] = largest_contiguous(group, level)
+        table.append(entry)
+    return table
+
+
+def level_text(level):
+    """1e-3, not 0.001 or 1e-03."""
+    mantissa, exponent = f"{level:.0e}".split("e")
+    return f"{mantissa}e{int(exponent)}"
+
+
+def largest_contiguous(ladder_rows, level):
+    """The largest value up to which every row of the ladder (sorted by value) is within `level`."""
+    largest = None
+    for row in ladder_rows:
+        if not within(row, level):
+            break
+        largest = row["value"]
+    return largest
+
+
+# ---- speedup.csv -----------------------------------------------------------------------------
+
+def speedup_rows(rows):
+    """Per (base, T, v, level) the cheapest rows within the level and the paper row's cost,
+    then per (base, T, level) the geometric mean of the speed-ups (SPEEDUP_COLUMNS)."""
+    groups = defaultdict(list)
+    for row in rows:
+        groups[(row["base"], row["temperature"], row["impact_velocity"])].append(row)
+    table = []
+    for (base, temperature, velocity), group in sorted(groups.items()):
+        paper = paper_row(group)
+        for level in LEVELS:
+            tunable = cheapest(group, level, tunable_only=True)
+            anyone = cheapest(group, level, tunable_only=False)
+            entry = {"base": base, "model": group[0]["model"], "temperature": temperature,
+                     "impact_velocity": velocity, "level": level,
+                     "paper_ladder": paper and paper["ladder"],
+                     "paper_cor_error": paper and paper["cor_error"],
+                     "paper_wall_seconds": paper and paper["wall_seconds"]}
+            for prefix, row in (("cheapest_tunable", tunable), ("cheapest", anyone)):
+                entry |= {f"{prefix}_ladder": row and row["ladder"],
+                          f"{prefix}_settings": row and json.dumps(row["settings"], sort_keys=True),
+                          f"{prefix}_cor_error": row and row["cor_error"],
+                          f"{prefix}_wall_seconds": row and row["wall_seconds"]}
+            entry["cheapest_tunable_cor_error_se"] = tunable and tunable["cor_error_se"]
+            entry["cheapest_reference"] = anyone and json.dumps(anyone["reference"], sort_keys=True)
+            paper_seconds = entry["paper_wall_seconds"]
+            entry["speedup_tunable"] = ratio(paper_seconds, entry["cheapest_tunable_wall_seconds"])
+            entry["speedup"] = ratio(paper_seconds, entry["cheapest_wall_seconds"])
+            table.append(entry)
+    return [{column: entry.get(column) for column in SPEEDUP_COLUMNS}
+            for entry in table + aggregate_speedups(table)]
+
+
+def cheapest(rows, level, tunable_only):
+    """The finished row with the fewest wall seconds whose COR error is <= level, or None."""
+    good = [r for r in rows if within(r, level) and r["wall_seconds"] is not None
+            and (r["tunable"] or not tunable_only)]
+    return min(good, key=lambda r: r["wall_seconds"], default=None)
+
+
+def paper_row(rows):
+    """The row at the paper settings (the plain dt ladder's first), or None (e.g. at T > 0 when
+    the thermal ladder leaves the paper's dt out)."""
+    paper = sorted((r for r in rows if is_paper_row(r)), key=lambda r: (r["ladder"] != "dt", r["ladder"]))
+    return paper[0] if paper else None
+
+
+def ratio(paper_seconds, cheapest_seconds):
+    if paper_seconds is None or not cheapest_seconds:
+        return None
+    return paper_seconds / cheapest_seconds
+
+
+def aggregate_speedups(table):
+    """Per (base, T, level) with any speed-up: the geometric mean over velocities of each."""
+    groups = defaultdict(list)
+    for entry in table:
+        groups[(entry["base"], entry["model"], entry["temperature"], entry["level"])].append(entry)
+    lines = []
+    for key in sorted(groups, key=lambda k: (*k[:3], -k[3])):
+        (base, model, temperature, level), group = key, groups[key]
+        means = {key: geometric_mean([e[key] for e in group if e[key] is not None])
+                 for key in ("speedup_tunable", "speedup")}
+        if all(m is None for m in means.values()):
+            continue
+        counts = [sum(e[key] is not None for e in group) for key in ("speedup_tunable", "speedup")]
+        lines.append({"base": base, "model": model, "temperature": temperature, "level": level,
+                      "aggregate": (f"geometric mean over the velocities with a speed-up (tunable: "
+                                    f"{counts[0]}, all ladders: {counts[1]}, of {len(group)})"), **means})
+    return lines
+
+
+def geometric_mean(values):
+    return float(np.exp(np.mean(np.log(values)))) if values else None
