@@ -2,9 +2,9 @@
 
     diskimpact.modal.modal_model.MODEL.run(scene) -> diskimpact.record.ImpactResult   (the registry's "B")
 
-model.py (the registry entry: knobs, defaults; light to import), schemes.py (the integrators by
-name), impact.py (one run),
-modes.py (the free modes of the disk), rim.py (rim height and wall quadrature),
+modal_model.py (the registry entry: knobs, defaults; light to import), schemes.py (the
+integrators by name), modal_run.py (one run), modes.py (the free modes of the disk),
+mode_tables.py (their cached tables, selected by mode count), rim.py (rim height and wall quadrature),
 hamiltonian.py (energy and forces), integrate.py (symplectic and RK4 steps, the loop),
 thermal.py (equipartition initial state). Units: R = 1, c = sqrt(Y/rho) = 1 with
 rho = Y = 1 (M = pi, energies in Y R^2, forces in Y R, per unit thickness).

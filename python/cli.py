@@ -5,6 +5,8 @@
                       [--dt DT | --tolerance TOL] [--tag KEY=VALUE] [--out FILE] [--trajectory EVERY]
     diskimpact sweep --model A --velocity 0.1 --temperature 0.03 --seeds 1-10 \
                      --out 'runs/v0.1_s{seed}.json'   # several samples in one process
+    diskimpact impact --scene job.json           # the whole job as JSON (diskimpact.job; - reads stdin)
+    diskimpact press --model L --radius 40 --loads 1e-4 1e-2 9 --out L_R40.csv   # the static contact law
     diskimpact prepare --radius 40 --dir DIR     # data file and wall table for the deck
     diskimpact movie RECORD --out impact.gif [--color strain|shear|speed] [--fps N]
                      [--max-frames N] [--dpi N]   # a run's --trajectory drawn as a GIF (or MP4)

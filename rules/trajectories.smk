@@ -16,7 +16,7 @@ rule trajectory_impact:
         lambda wc: model_inputs(SimpleNamespace(study="trajectories", name=wc.name)),
     output:
         **{role: TRAJECTORY_RUN + ext for role, ext in IMPACT_FILES.items()},
-        # a dump is big (a paper-profile one is tens of MB): it goes once its table and movie exist
+        # a dump is big (7.8 MB at the paper profile's every 1000 steps, results/bench/trajectory_cost.json): it goes once its table and movie exist
         dump=temp(TRAJECTORY_RUN + ".dump"),
     log:
         f"{OUT}/logs/trajectories/{{name}}.log",
