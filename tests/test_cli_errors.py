@@ -1,6 +1,6 @@
-"""Issue 11 (faults) on the command line, the model runs and the deck: file names with spaces,
-outputs that cannot be written, runs that would never finish, extreme values, leftovers of a
-failed run, the deck's own checks, progress lines and one-line LAMMPS errors."""
+"""The command line's errors and the model runs' failures: file names with spaces, outputs that
+cannot be written, runs that would never finish, extreme values, leftovers of a failed run,
+progress lines and one-line LAMMPS errors (the deck's own checks: tests/test_deck_checks.py)."""
 
 import collections
 import json
@@ -20,7 +20,6 @@ from diskimpact.lammps_driver import DECK
 from diskimpact.scene import SHARED_FIELDS, Scene, SceneError
 
 CLI = Path(sys.prefix) / "bin" / "diskimpact"
-LMP = Path(sys.prefix) / "bin" / "lmp"
 ROOT = DECK.parents[1]
 FAST_A = ["--model", "A", "--radius", "5", "--dt", "0.0064", "--velocity", "0.1"]  # a run well under 1 s
 
@@ -33,7 +32,7 @@ def _one_error_line(captured, prefix="diskimpact: error:"):
     return lines[0]
 
 
-# ---- item 5: a space in a file name ----------------------------------------------------------
+# ---- a space in a file name ------------------------------------------------------------------
 
 def test_model_a_runs_with_a_space_in_out_and_in_tmpdir(tmp_path):
     scratch = tmp_path / "tmp dir"
@@ -47,59 +46,12 @@ def test_model_a_runs_with_a_space_in_out_and_in_tmpdir(tmp_path):
     assert 0 < json.loads(run.stdout)["cor"] < 1
 
 
-def test_deck_by_hand_reads_and_writes_quoted_names_with_spaces(tmp_path):
-    folder = tmp_path / "my disks"
-    assert main(["prepare", "--radius", "5", "--dir", str(folder)]) == 0
-    names = {"datafile": folder / "disk_R5.data", "tablefile": folder / "wall.table",
-             "seriesfile": folder / "a.series.txt", "resultfile": folder / "a.result.txt",
-             "finaldata": folder / "a.final.data"}
-    command = [str(LMP), "-in", str(DECK), "-log", "none", "-var", "v", "0.1", "-var", "dt", "0.0064"]
-    for name, path in names.items():
-        command += ["-var", name, f'"{path}"']
-    run = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True)
-    assert run.returncode == 0, run.stdout[-2000:]
-    assert all(path.exists() for path in names.values())
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["my disks"]
-
-
 def test_prepare_prints_a_deck_command_that_quotes_a_spaced_folder(tmp_path, capsys):
     assert main(["prepare", "--radius", "5", "--dir", str(tmp_path / "my disk")]) == 0
     assert f"""-var datafile '"{tmp_path / 'my disk' / 'disk_R5.data'}"'""" in capsys.readouterr().out
 
 
-# ---- item 13: the deck's own checks ----------------------------------------------------------
-
-DECK_BAD_VALUES = {
-    "v negative": ("v", "-0.1"), "v zero": ("v", "0"), "v at c": ("v", "1"),
-    "T negative": ("T", "-0.01"), "dt zero": ("dt", "0"), "dt negative": ("dt", "-1e-3"),
-    "a zero": ("a", "0"), "V0 negative": ("V0", "-1"), "eps zero": ("eps", "0"), "eps one": ("eps", "1"),
-    "every zero": ("every", "0"), "every fractional": ("every", "2.5"), "maxsteps zero": ("maxsteps", "0"),
-    "maxsteps fractional": ("maxsteps", "1.5"), "ntable one": ("ntable", "1"), "seed zero": ("seed", "0"),
-    "margin negative": ("margin", "-1"), "driftmax zero": ("driftmax", "0"),
-    "trajectory negative": ("trajectory", "-200"), "trajectory fractional": ("trajectory", "2.5"),
-}
-
-
-@pytest.mark.parametrize("name, value", DECK_BAD_VALUES.values(), ids=DECK_BAD_VALUES.keys())
-def test_deck_refuses_a_bad_variable_naming_it_with_status_2(name, value, tmp_path):
-    run = subprocess.run([str(LMP), "-in", str(DECK), "-log", "none", "-var", name, value], cwd=ROOT,
-                         capture_output=True, text=True, timeout=60)
-    assert run.returncode == 2
-    errors = [line for line in run.stdout.splitlines() if "ERROR" in line]
-    assert errors == [f"ERROR: -var {name} " + errors[0].split(f"-var {name} ", 1)[1]]
-    assert errors[0].endswith(f"got {value}")
-
-
-def test_deck_refuses_a_run_whose_approach_outlasts_maxsteps(tmp_path):
-    run = subprocess.run([str(LMP), "-in", str(DECK), "-log", "none", "-var", "v", "1e-6",
-                          "-var", "seriesfile", str(tmp_path / "s.txt")],
-                         cwd=ROOT, capture_output=True, text=True, timeout=120)
-    assert run.returncode == 2
-    assert "ERROR: the approach alone takes 2.88e+08 steps" in run.stdout and "maxsteps 20000000" in run.stdout
-    assert not (tmp_path / "s.txt").exists()
-
-
-# ---- item 6: an output that cannot be written is refused before the run --------------------
+# ---- an output that cannot be written is refused before the run -----------------------------
 
 @pytest.fixture
 def no_runs(monkeypatch):
@@ -173,7 +125,7 @@ def test_prepare_refuses_a_folder_it_cannot_write_and_creates_nothing(folder, tm
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a file"]
 
 
-# ---- item 7: a scene that cannot end within its step budget ----------------------------------
+# ---- a scene that cannot end within its step budget -------------------------------------------
 
 NEVER_ENDING = {
     "model A at the smallest velocity": ["--model", "A", "--velocity", "1e-6"],
@@ -231,7 +183,7 @@ def test_every_workflow_scene_is_within_its_step_budget():
                 check_step_budget(row.scene(seed))
 
 
-# ---- item 10: extreme values ----------------------------------------------------------------
+# ---- extreme values --------------------------------------------------------------------------
 
 EXTREMES = {
     "B wall decay 1e300": ["impact", "--model", "B", "--velocity", "0.1", "--wall-decay", "1e300"],
@@ -282,7 +234,7 @@ def test_a_wall_table_that_does_not_fit_in_floating_point_is_not_written(tmp_pat
     assert list(tmp_path.iterdir()) == []
 
 
-# ---- item 11: a failed run leaves nothing behind, and keeps the record it would replace ------
+# ---- a failed run leaves nothing behind, and keeps the record it would replace ---------------
 
 def _snapshot(folder):
     return {p.relative_to(folder): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
@@ -331,7 +283,7 @@ def test_a_run_out_of_steps_writes_nothing_and_keeps_the_old_record(model, knobs
     assert _snapshot(tmp_path) == kept
 
 
-# ---- item 13: LAMMPS errors in one line, progress under --verbose, the analysis help ---------
+# ---- LAMMPS errors in one line, progress under --verbose, the analysis help ------------------
 
 def test_a_lammps_error_that_is_no_instability_is_one_line_with_status_1(tmp_path, monkeypatch, capsys):
     deck = tmp_path / "broken.lmp"
@@ -360,6 +312,7 @@ def test_quiet_runs_print_no_progress(tmp_path, capsys):
     assert capsys.readouterr().err == ""
 
 
+@pytest.mark.slow
 def test_analysis_help_keeps_its_command_list_one_to_a_line():
     run = subprocess.run([sys.executable, "-m", "diskimpact.analysis", "--help"], capture_output=True,
                          text=True, check=True)
@@ -423,6 +376,7 @@ def _check_refusal(error):
     assert "\n" not in message and 0 < len(message) < 1000, message
 
 
+@pytest.mark.slow
 def test_scene_refuses_random_fields_with_one_line_scene_errors():
     outcomes = collections.Counter()
 
@@ -511,6 +465,7 @@ def _refused_cleanly(argv, folder, capsys):
     return "refused"
 
 
+@pytest.mark.slow
 def test_the_command_line_refuses_random_flag_values_with_one_line(tmp_path, monkeypatch, stubbed_runs, capsys):
     monkeypatch.chdir(tmp_path)
     outcomes = collections.Counter()
@@ -530,6 +485,7 @@ def test_the_command_line_refuses_random_flag_values_with_one_line(tmp_path, mon
     assert sum(n for key, n in outcomes.items() if key.endswith("refused")) > 100
 
 
+@pytest.mark.slow
 def test_the_command_line_refuses_every_known_bad_value(tmp_path, monkeypatch, stubbed_runs, capsys):
     monkeypatch.chdir(tmp_path)
     outcomes = collections.Counter()
@@ -556,6 +512,7 @@ SEED_TEXT = st.one_of(
 )
 
 
+@pytest.mark.slow
 def test_sweep_seed_lists_are_refused_or_bounded(tmp_path, monkeypatch, stubbed_runs, capsys):
     monkeypatch.chdir(tmp_path)
     outcomes = collections.Counter()
@@ -577,6 +534,7 @@ PREPARE_VALUES = {
 }
 
 
+@pytest.mark.slow
 def test_prepare_refuses_random_values_and_creates_nothing(tmp_path, monkeypatch, stubbed_runs, capsys):
     monkeypatch.chdir(tmp_path)
     outcomes = collections.Counter()

@@ -1,0 +1,91 @@
+"""The model A deck run by hand with plain `lmp`: its own checks of every variable, names with
+spaces, and the same COR under MPI (the cluster path)."""
+
+from pathlib import Path
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from diskimpact.cli import main
+from diskimpact.lammps_driver import DECK
+
+LMP = Path(sys.prefix) / "bin" / "lmp"
+
+
+@pytest.fixture(scope="module")
+def deck_folder(tmp_path_factory):
+    """A folder to run the deck in with its default files (lammps_inputs/data/...) beside it,
+    so that nothing it might write lands in the checkout."""
+    folder = tmp_path_factory.mktemp("deck")
+    shutil.copytree(DECK.parent, folder / DECK.parent.name)
+    return folder
+
+
+def test_deck_by_hand_reads_and_writes_quoted_names_with_spaces(tmp_path):
+    folder = tmp_path / "my disks"
+    assert main(["prepare", "--radius", "5", "--dir", str(folder)]) == 0
+    names = {"datafile": folder / "disk_R5.data", "tablefile": folder / "wall.table",
+             "seriesfile": folder / "a.series.txt", "resultfile": folder / "a.result.txt",
+             "finaldata": folder / "a.final.data"}
+    command = [str(LMP), "-in", str(DECK), "-log", "none", "-var", "v", "0.1", "-var", "dt", "0.0064"]
+    for name, path in names.items():
+        command += ["-var", name, f'"{path}"']
+    run = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout[-2000:]
+    assert all(path.exists() for path in names.values())
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["my disks"]
+
+
+DECK_BAD_VALUES = {
+    "v negative": ("v", "-0.1"), "v zero": ("v", "0"), "v at c": ("v", "1"),
+    "T negative": ("T", "-0.01"), "dt zero": ("dt", "0"), "dt negative": ("dt", "-1e-3"),
+    "a zero": ("a", "0"), "V0 negative": ("V0", "-1"), "eps zero": ("eps", "0"), "eps one": ("eps", "1"),
+    "every zero": ("every", "0"), "every fractional": ("every", "2.5"), "maxsteps zero": ("maxsteps", "0"),
+    "maxsteps fractional": ("maxsteps", "1.5"), "ntable one": ("ntable", "1"), "seed zero": ("seed", "0"),
+    "margin negative": ("margin", "-1"), "driftmax zero": ("driftmax", "0"),
+    "trajectory negative": ("trajectory", "-200"), "trajectory fractional": ("trajectory", "2.5"),
+}
+
+
+@pytest.mark.parametrize("name, value", DECK_BAD_VALUES.values(), ids=DECK_BAD_VALUES.keys())
+def test_deck_refuses_a_bad_variable_naming_it_with_status_2(name, value, deck_folder):
+    run = subprocess.run([str(LMP), "-in", str(DECK), "-log", "none", "-var", name, value], cwd=deck_folder,
+                         capture_output=True, text=True, timeout=60)
+    assert run.returncode == 2
+    errors = [line for line in run.stdout.splitlines() if "ERROR" in line]
+    assert errors == [f"ERROR: -var {name} " + errors[0].split(f"-var {name} ", 1)[1]]
+    assert errors[0].endswith(f"got {value}")
+
+
+def test_deck_refuses_a_run_whose_approach_outlasts_maxsteps(deck_folder, tmp_path):
+    run = subprocess.run([str(LMP), "-in", str(DECK), "-log", "none", "-var", "v", "1e-6",
+                          "-var", "seriesfile", str(tmp_path / "s.txt")],
+                         cwd=deck_folder, capture_output=True, text=True, timeout=120)
+    assert run.returncode == 2
+    assert "ERROR: the approach alone takes 2.88e+08 steps" in run.stdout and "maxsteps 20000000" in run.stdout
+    assert not (tmp_path / "s.txt").exists()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("temperature", ["0", "0.01"])
+def test_the_deck_under_mpi_gives_the_serial_cor(tmp_path, temperature):
+    bin_folder = Path(sys.executable).parent
+    subprocess.run([str(bin_folder / "diskimpact"), "prepare", "--radius", "6", "--dir", str(tmp_path)],
+                   check=True, capture_output=True)
+    deck = [str(bin_folder / "lmp"), "-in", str(DECK), "-log", "none", "-var", "datafile", str(tmp_path / "disk_R6.data"),
+            "-var", "tablefile", str(tmp_path / "wall.table"), "-var", "dt", "0.0064", "-var", "v", "0.1",
+            "-var", "T", temperature, "-var", "seed", "7"]
+    results = {}
+    for name, command in (("serial", deck), ("mpi", [str(bin_folder / "mpirun"), "-np", "2", *deck])):
+        folder = tmp_path / name
+        folder.mkdir()
+        output = subprocess.run(command, cwd=folder, capture_output=True, text=True, check=True, timeout=300).stdout
+        line = next(line for line in output.splitlines() if line.startswith("DISKIMPACT cor"))
+        words = line.split()
+        results[name] = (float(words[2]), int(words[words.index("steps") + 1]))
+        if name == "mpi":
+            assert "2 by 1 by 1 MPI processor grid" in output
+    assert results["mpi"][1] == results["serial"][1]
+    assert results["mpi"][0] == pytest.approx(results["serial"][0], abs=1e-8)
