@@ -1,6 +1,7 @@
-# Two entry points for a fresh clone; each builds .venv first when it is missing.
+# Entry points for a fresh clone; each builds .venv first when it is missing.
 #   make reproduce   build the environment, then run the workflow (PROFILE=quick or paper)
-#   make test        build the environment, then run the test suite
+#   make check       build the environment, then run the fast tests (pytest -m "not slow", ~1 min)
+#   make test        build the environment, then run the whole test suite (what CI runs, ~5 min)
 # `make reproduce` picks up where a killed run stopped: it clears the lock the run left (only
 # when no Snakemake run works in this directory: diskimpact.stale_lock) and profiles/local
 # reruns the jobs that were cut off. RESULTS=folder writes elsewhere, TARGETS=... builds less.
@@ -11,12 +12,13 @@ PROFILE ?= quick
 JOBS   ?= 2
 RESULTS ?=
 TARGETS ?=
-# the cluster path's executor plugin (pyproject.toml), so that its test runs too; EXTRAS= for none
-EXTRAS ?= slurm
+# the test suite's tools and the cluster path's executor plugin (pyproject.toml), so that the
+# slurm test runs too; EXTRAS= for neither (make check and make test then need pytest at hand)
+EXTRAS ?= test,slurm
 SNAKEMAKE = $(BIN)/snakemake --profile profiles/local -j$(JOBS) $(TARGETS) \
 	--config profile=$(PROFILE) $(if $(RESULTS),"results=$(RESULTS)")
 
-.PHONY: reproduce test bench env clean-env
+.PHONY: reproduce check test bench env clean-env
 
 $(BIN)/diskimpact: pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -30,8 +32,15 @@ reproduce: env
 	if $(BIN)/python -m diskimpact.stale_lock; then $(SNAKEMAKE) --unlock; fi
 	$(SNAKEMAKE)
 
+# Both run JOBS pytest-xdist workers (the quick profile's tests in one, which builds it once:
+# tests/conftest.py). pytest exits 5 when it collects no test, and make passes any failure on.
+PYTEST = $(BIN)/python -m pytest -q -n $(JOBS)
+
+check: env
+	$(PYTEST) -m "not slow"
+
 test: env
-	$(BIN)/python -m pytest -q
+	$(PYTEST)
 
 bench: env
 	$(BIN)/python benchmarks/bench_model_a.py
