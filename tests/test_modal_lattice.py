@@ -1,6 +1,6 @@
 """The model A lattice's lowest normal modes approach model B's continuum frequencies.
 
-R = 20 disk of diskimpact.lattice (1459 points), m = kappa = d0 = 1. Lattice omega is in
+R = 20 disk of diskimpact.network.lattice (1459 points), m = kappa = d0 = 1. Lattice omega is in
 sqrt(kappa/m); continuum omega in c/R with c = d0 sqrt(kappa/m), R = 20 d0, so
 omega_lattice * 20 should match omega_continuum. The lattice has both parities: every n >= 1
 continuum frequency appears twice (cos and sin patterns; n = 3 splits slightly, six-fold
@@ -106,6 +106,7 @@ def test_lowest_lattice_modes_match_continuum_frequencies(lattice_modes):
         assert abs(lattice / continuum - 1) < 0.04, (n, lattice, continuum)
 
 
+@pytest.mark.slow
 def test_lattice_frequencies_converge_with_disk_size(lattice_modes):
     """Doubling R to 40 d0 (5815 points) at least halves every difference."""
     small = matched_pairs(lattice_modes)
