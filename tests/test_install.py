@@ -4,6 +4,7 @@ impact from a folder outside the checkout, with no checkout to ask for a commit.
 import json
 import os
 from pathlib import Path
+import shutil
 import subprocess
 import sys
 
@@ -16,9 +17,16 @@ ROOT = Path(__file__).resolve().parents[1]
 def installed(tmp_path_factory):
     """(site folder of a plain `pip install .`, an empty working folder outside the checkout)."""
     base = tmp_path_factory.mktemp("installed")
-    site, elsewhere = base / "site", base / "elsewhere"
+    source, site, elsewhere = base / "source", base / "site", base / "elsewhere"
     elsewhere.mkdir()
-    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--target", str(site), str(ROOT)],
+    # the tree git sees (tracked and not ignored), copied: setuptools builds in the source folder (build/)
+    archive = subprocess.run(["git", "-C", str(ROOT), "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                             check=True, capture_output=True).stdout
+    for name in filter(None, archive.decode().split("\0")):
+        if not name.startswith("results/") and (ROOT / name).is_file():
+            (source / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, source / name)
+    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--target", str(site), str(source)],
                    check=True, capture_output=True, text=True)
     return site, elsewhere
 
