@@ -1,7 +1,9 @@
-# Tables -> figures (PNG for the report and README, PDF for print). Captions live in report/.
+# Tables -> figures (PNG for the report and README, PDF for print). Captions live in report/. Figure N is
+# one name throughout: rule figureN, `python -m diskimpact.analysis figureN`, its log figureN.log, its
+# caption report/figN.rst and its files paths.FIGURES[N] (figN_...png, .pdf).
 
 
-rule figure_cor_vs_velocity:
+rule figure1:
     input:
         rules.cor_table.output,
     output:
@@ -13,7 +15,7 @@ rule figure_cor_vs_velocity:
         "{ANALYSIS} figure1 {input:q} {output.png:q} 2> {log:q}"
 
 
-rule figure_force_vs_compression:
+rule figure2:
     input:
         force=rules.force_series_table.output,
         static=rules.static_contact_table.output.table,
@@ -26,7 +28,7 @@ rule figure_force_vs_compression:
         "{ANALYSIS} figure2 {input.force:q} {output.png:q} --static {input.static:q} 2> {log:q}"
 
 
-rule figure_contact_time:
+rule figure3:
     input:
         table=rules.contact_time_table.output,
         theory=rules.theory_curves.output,
@@ -39,7 +41,7 @@ rule figure_contact_time:
         "{ANALYSIS} figure3 {input.table:q} {input.theory:q} {output.png:q} 2> {log:q}"
 
 
-rule figure_cor_vs_scaled_velocity:
+rule figure4:
     input:
         sweep=rules.sweep_table.output,
         critical=rules.critical_velocity.output.table,
@@ -52,7 +54,7 @@ rule figure_cor_vs_scaled_velocity:
         "{ANALYSIS} figure4 {input.sweep:q} {input.critical:q} {output.png:q} 2> {log:q}"
 
 
-rule figure_critical_velocity:
+rule figure5:
     input:
         critical=rules.critical_velocity.output.table,
         summary=rules.critical_velocity.output.summary,
@@ -65,7 +67,7 @@ rule figure_critical_velocity:
         "{ANALYSIS} figure5 {input.critical:q} {input.summary:q} {output.png:q} 2> {log:q}"
 
 
-rule figure_deformed_disk:
+rule figure6:
     input:
         record=study_records("deformed_example"),
         series=beside(study_records("deformed_example"), "series"),
@@ -79,7 +81,7 @@ rule figure_deformed_disk:
         "{ANALYSIS} figure6 {input.record:q} {output.png:q} 2> {log:q}"
 
 
-rule figure_a_vs_b:
+rule figure7:
     input:
         table=rules.a_vs_b_table.output,
         summary=rules.summary.output,

@@ -32,14 +32,14 @@ def test_changing_one_velocity_reruns_only_its_jobs(workflow, quick_results, tmp
     result = workflow.snakemake("-n", "--configfile", str(changed), "--config", f"results={quick_results}")
     counts = job_counts(result.stdout)
     assert counts["impact"] == len(quick["cor_vs_velocity"]["models"])
-    for untouched in ("contact_time_table", "force_series_table", "figure_force_vs_compression"):
+    for untouched in ("contact_time_table", "force_series_table", "figure2"):
         assert untouched not in counts
 
 
 @pytest.mark.parametrize("pattern, reruns", [
-    ("runs/temperature_sweep/*/s2.json", {"samples", "sweep_table", "critical_velocity", "figure_cor_vs_scaled_velocity"}),
-    ("runs/deformed_example/*.npz", {"impact", "figure_deformed_disk"}),
-    ("static/L_R*.csv", {"static_contact_run", "static_contact_table", "figure_force_vs_compression"}),
+    ("runs/temperature_sweep/*/s2.json", {"samples", "sweep_table", "critical_velocity", "figure4"}),
+    ("runs/deformed_example/*.npz", {"impact", "figure6"}),
+    ("static/L_R*.csv", {"static_contact_run", "static_contact_table", "figure2"}),
 ])
 def test_a_deleted_run_is_rebuilt_with_what_reads_it(workflow, quick_results, tmp_path, pattern, reruns):
     deleted = sorted(quick_results.glob(pattern))[-1]

@@ -64,7 +64,7 @@ def test_the_paper_profile_plans_every_impact_and_figure(workflow, tmp_path):
     # the quick profile's plan: tests/test_checkout.py (a fresh clone's), conftest.quick_results (run)
     counts = job_counts(workflow.snakemake("-n", "--config", "profile=paper", f"results={tmp_path}").stdout)
     assert counts["impact"] > 0 and counts["samples"] > 0
-    assert "figure_cor_vs_velocity" in counts
+    assert "figure1" in counts
 
 
 # The cluster path: the slurm profile plans every rule with a runtime and a memory (the deck
