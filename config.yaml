@@ -11,50 +11,50 @@ profile: quick
 results: null          # null: the profile's own folder
 
 profiles:
-  quick:               # a few minutes on 2 cores: small disks, the paper's smaller mode set
+  quick:               # 68 jobs, about 75 s on 2 cores: small disks, the paper's smaller mode set, two samples a point
     results: results/quick
     cor_vs_velocity:               # figure 1, T = 0
-      velocities: [0.005, 0.02, 0.1, 0.2]
+      velocities: [0.01, 0.1, 0.2]
       models:                      # the first minus the last is the summary's difference
         - {model: A, radius: 6}
-        - {model: L, radius: 6}    # model A's network with linearised springs
+        - {model: L, radius: 6, dt: 3.2e-3}   # model A's network with linearised springs (2x A's step: < 1e-5 in the COR)
         - {model: B, modes: 437, tolerance: 1.0e-5}   # its time step from results/calibration
     force_vs_compression:          # figure 2, T = 0
-      velocities: [0.01, 0.001]
+      velocities: [0.01, 0.003]
       models:
         - {model: B, modes: 437}
     contact_time:                  # figure 3, T = 0; dt 4x the paper's: contact time within 5e-4 (results/bench/speed_accuracy_A)
-      velocities: [0.01, 0.03, 0.1]
+      velocities: [0.01, 0.1]
       models:
-        - {model: A, radius: [5, 6, 8], dt: 6.4e-3}
+        - {model: A, radius: [5, 8], dt: 6.4e-3}
     temperature_sweep:             # figures 4-6: samples differ only in their seed
-      temperatures: [0.02, 0.05]
-      velocities: [0.03, 0.06, 0.1, 0.15, 0.2]
-      low_velocities: [0.005]
-      samples: 3
+      temperatures: [0.02, 0.05]   # model A's v_cr at two temperatures (its linear law); L and B at one
+      velocities: [0.05, 0.1, 0.2]
+      low_velocities: [0.05]       # the COR > 1 census: the lowest of the grid
+      samples: 2
       models:                      # `thermal`: settings of the T > 0 samples only (the T = 0 reference keeps the entry's)
         - {model: A, radius: 8, thermal: {dt: 3.2e-3}}
-        - {model: L, radius: 8, dt: 3.2e-3}     # linear springs: no plastic drop expected
-        - {model: B, modes: 437}
-      deformed_example: {model: A, radius: 8, temperature: 0.05, velocity: 0.2, seed: 1}
+        - {model: L, radius: 8, dt: 3.2e-3, temperatures: [0.05]}   # linear springs: no plastic drop expected
+        - {model: B, modes: 437, temperatures: [0.05]}
+      deformed_example: {model: A, radius: 6, temperature: 0.05, velocity: 0.2, seed: 1}
     static_contact:                # figure 2's static law: the disk pressed onto the wall by a body force
-      loads: [1.0e-4, 1.0e-2, 5]   # F/(Y R): first, last, count (log-spaced)
+      loads: [1.0e-4, 1.0e-2, 4]   # F/(Y R): first, last, count (log-spaced)
       models:
-        - {model: A, radius: [10]}           # LAMMPS minimize (lammps_inputs/static_A.lmp)
-        - {model: L, radius: [10, 20]}       # Newton on the linearised network
+        - {model: A, radius: [8]}            # LAMMPS minimize (lammps_inputs/static_A.lmp)
+        - {model: L, radius: [8, 16]}        # Newton on the linearised network
     a_vs_b:                        # why figure 1's models differ: one knob at a time, T = 0
       velocities: [0.1]
       series:                      # `vary`: the knob this series changes, and its values
-        - {model: A, vary: {radius: [5, 6, 8]}}
-        - {model: A, radius: 6, vary: {wall_decay: [25, 100]}}       # a d0; the default is 100
-        - {model: A, radius: 6, vary: {lattice_angle: [0, 30]}}      # degrees; 0: a bond along the wall
+        - {model: A, vary: {radius: [5, 8]}}
+        - {model: A, radius: 6, vary: {wall_decay: [25]}}            # a d0; the default is 100
+        - {model: A, radius: 6, vary: {lattice_angle: [30]}}         # degrees; the default 0: a bond along the wall
         - {model: B, modes: 437, dt: 1.25e-3, vary: {wall_decay: [500]}}   # a R; a stiffer wall needs a shorter step
         - {model: B, modes: 437}   # model B at its paper settings
-        - {model: L, vary: {radius: [5, 6, 8]}}   # model A's network, linearised springs
+        - {model: L, dt: 3.2e-3, vary: {radius: [5, 8]}}   # model A's network, linearised springs
     trajectories:                  # watch an impact: its dump (OVITO, MDAnalysis), strain table and movie
-      every: 200                   # steps between frames (a multiple of 20)
+      every: 4000                  # steps between frames (a multiple of 20): 14 frames
       scenes:
-        - {model: A, radius: 8, temperature: 0.05, velocity: 0.2, seed: 1}   # figure 6's scene
+        - {model: A, radius: 6, temperature: 0.05, velocity: 0.2, seed: 1}   # figure 6's scene
 
   paper:               # the seed's settings; time steps chosen by --tolerance from results/calibration
     results: results

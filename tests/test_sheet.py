@@ -51,6 +51,7 @@ def test_thermal_settings_apply_to_samples_only(profiles):
 def test_a_sweep_entry_may_run_its_own_temperatures(profiles):
     profile = yaml.safe_load(yaml.safe_dump(profiles["quick"]))
     profile["temperature_sweep"]["models"][0]["temperatures"] = [0.04]
+    profile["temperature_sweep"]["models"][1].pop("temperatures", None)   # this one runs the study's
     rows = build_sheet(profile).select("temperature_sweep", groups=True)
     model = profile["temperature_sweep"]["models"][0]["model"]
     assert {r.scene(1).temperature for r in rows if r.model == model} == {0.04}
@@ -67,6 +68,7 @@ def test_sweep_only_keys_are_refused_elsewhere(profiles, study, key, extra):
         build_sheet(profile)
 
 
+@pytest.mark.slow
 def test_command_line_of_a_row_runs_exactly_its_scene(profiles):
     sheet = build_sheet(profiles["paper"])
     for row in sheet.rows:
