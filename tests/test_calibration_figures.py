@@ -76,11 +76,13 @@ def outdir(table):
     return out
 
 
+@pytest.mark.slow
 def test_command_writes_figures_and_tables(outdir):
     for name in calibration.OUTPUTS:
         assert (outdir / name).stat().st_size > 0, name
 
 
+@pytest.mark.slow
 def test_stability_table_reports_boundary_and_accuracy_limits(outdir):
     got = {(r["ladder"], r["temperature"], r["impact_velocity"]): r for r in read_csv(outdir / "stability.csv")}
     assert set(got) == {("dt", 0.0, 0.1), ("dt", 0.0, 0.3), ("dt", 0.05, 0.1), ("dt toy_order=2", 0.0, 0.1),

@@ -14,6 +14,8 @@ from diskimpact.scene import MIN_VELOCITY, SceneError
 from diskimpact.sheet import fmt
 from diskimpact.workflow_config import RESERVED_CHARACTERS, ConfigError
 
+pytestmark = pytest.mark.slow   # 100 examples a property (the single cases: tests/test_workflow_config.py)
+
 CONFIG = yaml.safe_load((ROOT / "config.yaml").read_text())
 del CONFIG["profiles"]["paper"]   # the quick profile is the one mutated; the paper's is checked elsewhere
 

@@ -1,5 +1,5 @@
-"""Issue 11, item 3: a record is checked field by field when read, and the analysis refuses a
-bad one with one line naming the file.
+"""A record is checked field by field when read, and the analysis refuses a bad one with one
+line naming the file.
 
 The property test throws corrupted records (field deletions, type swaps, NaN, infinities,
 huge numbers, truncated and garbled JSON) at load_record: each either raises RecordError
@@ -134,6 +134,7 @@ def test_reader_takes_the_good_record(good_record):
     assert load_record(good_record).cor == json.loads(good_record.read_text())["cor"]
 
 
+@pytest.mark.slow
 def test_analysis_refuses_a_bad_record_with_one_line_naming_it(good_data, tmp_path):
     good_data["cor"] = 99.0
     bad = _write(tmp_path / "edited.json", good_data)
@@ -212,6 +213,7 @@ def _apply(good, corruption):
     return json.dumps(data).encode(), "edit"
 
 
+@pytest.mark.slow
 def test_corrupted_records_are_refused_naming_the_file_or_read_whole(good_data, tmp_path):
     tried = collections.Counter()
     bad = tmp_path / "corrupted.json"

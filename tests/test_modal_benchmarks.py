@@ -5,6 +5,8 @@ from pathlib import Path
 import subprocess
 import sys
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[1]
 DRIFT = ROOT / "benchmarks" / "integrator_drift.py"
 
@@ -17,6 +19,7 @@ def test_drift_benchmark_help_does_not_run_it(tmp_path):
     assert not out.exists() and list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_drift_benchmark_compares_equal_cost_and_equal_dt(tmp_path):
     out = tmp_path / "drift.json"
     subprocess.run([sys.executable, str(DRIFT), "--modes", "10", "--duration", "3", "--out", str(out)],

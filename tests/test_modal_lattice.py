@@ -106,6 +106,7 @@ def test_lowest_lattice_modes_match_continuum_frequencies(lattice_modes):
         assert abs(lattice / continuum - 1) < 0.04, (n, lattice, continuum)
 
 
+@pytest.mark.slow
 def test_lattice_frequencies_converge_with_disk_size(lattice_modes):
     """Doubling R to 40 d0 (5815 points) at least halves every difference."""
     small = matched_pairs(lattice_modes)

@@ -120,6 +120,7 @@ def test_seed_frequency_equation_has_a_typo():
                                rtol=1e-9, atol=1e-12)
 
 
+@pytest.mark.slow
 def test_no_roots_lost_against_finer_grid():
     for n in range(0, 31):
         default = modes.find_roots(n, 30.0, SIGMA)

@@ -23,6 +23,7 @@ def test_energy_conserved_during_contact(small_scene, velocity):
     assert abs(record.energy_drift) <= 1e-5
 
 
+@pytest.mark.slow
 def test_cor_below_one_and_approaches_one_as_velocity_falls(small_scene):
     # On this 127-point disk the COR is not monotonic above 0.05 c (few, coarse modes),
     # so the low-velocity limit is what is checked here.
@@ -81,6 +82,7 @@ def test_deck_alone_and_driver_agree(small_scene, tmp_path):
     assert deck_cor == pytest.approx(record.cor, abs=1e-6)
 
 
+@pytest.mark.slow
 def test_wall_table_matches_exact_exponential(small_scene):
     table = run_impact(small_scene(impact_velocity=0.1))
     exact = run_impact(small_scene(impact_velocity=0.1, wall_form="lepton"))
@@ -121,6 +123,7 @@ def test_outputs_written_beside_the_record(small_scene, tmp_path):
     assert (tmp_path / record.outputs["final_data"]).exists()
 
 
+@pytest.mark.slow
 def test_hot_fast_impact_deforms_plastically_and_cold_slow_one_does_not(small_scene):
     hot_fast = run_impact(small_scene(radius=8, impact_velocity=0.3, temperature=0.05, seed=1))
     cold_slow = run_impact(small_scene(radius=8, impact_velocity=0.01))
@@ -131,6 +134,7 @@ def test_hot_fast_impact_deforms_plastically_and_cold_slow_one_does_not(small_sc
     assert hot_fast.cor < cold_slow.cor
 
 
+@pytest.mark.slow
 def test_thermal_contact_ends_only_back_at_the_start_height(small_scene, tmp_path):
     # A thermal rim can leave the wall and touch it again while the disk is still slow;
     # the run must not stop (and report a COR) in between.

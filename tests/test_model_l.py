@@ -44,6 +44,7 @@ def test_only_the_rigid_motions_cost_no_spring_energy():
     assert eigenvalues[3] > 1e-3
 
 
+@pytest.mark.slow
 def test_at_small_velocity_model_l_approaches_model_a():
     linear = run_impact(scene(impact_velocity=0.005))
     lattice = run_impact(scene(model="A", impact_velocity=0.005))
@@ -94,6 +95,7 @@ def test_model_l_runs_through_the_command_line_and_the_record(tmp_path, capsys):
     assert main(["impact", "--model", "L", "--velocity", "0.1", "--modes", "437"]) == 2
 
 
+@pytest.mark.slow
 def test_the_two_forms_of_model_l_agree_on_the_cor():
     """Normal modes with exact free flow and wall kicks against velocity Verlet in real space."""
     from diskimpact.linear import dynamics, modal
@@ -134,6 +136,7 @@ def test_the_modes_integrated_are_the_hessian_eigenmodes_and_a_narrow_window_is_
         modal.run(disk, scene(radius=4, impact_velocity=0.2), window=0.0)
 
 
+@pytest.mark.slow
 def test_the_wall_on_the_rim_only_gives_the_same_impact_as_on_every_site():
     """The paper's difference (i) between its models: with model A's wall (cut off 1 d0 above
     the wall, a >= 25/d0) no interior site comes within its reach, so the two are one impact."""

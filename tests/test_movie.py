@@ -52,6 +52,7 @@ def _refused(capsys, args, tmp_path):
     return lines[0]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model", ["L", "A"])
 def test_gif_holds_max_frames_of_the_dump(model, records, tmp_path, capsys):
     out = tmp_path / "impact.gif"
@@ -60,6 +61,7 @@ def test_gif_holds_max_frames_of_the_dump(model, records, tmp_path, capsys):
     assert capsys.readouterr().out.startswith(f"wrote {out}: {_gif_frames(out)} frames, ")
 
 
+@pytest.mark.slow
 def test_gif_of_a_short_dump_holds_every_frame(records, tmp_path):
     count = _dump_frames(records["L sparse"])
     assert 2 <= count < 40
@@ -68,6 +70,7 @@ def test_gif_of_a_short_dump_holds_every_frame(records, tmp_path):
     assert summary.bytes == (tmp_path / "all.gif").stat().st_size
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("color", sorted(movie.COLOURINGS))
 def test_every_colouring_draws(color, records, tmp_path):
     out = tmp_path / f"{color}.gif"

@@ -132,6 +132,7 @@ def test_strain_table_has_a_row_per_frame_and_ends_at_the_records_bond_strain(mo
     assert max(row["contact_sites"] for row in rows) >= 3 and summary["widest_contact"] > 0
 
 
+@pytest.mark.slow
 def test_strain_table_cli_writes_table_and_summary(model_l, tmp_path):
     _, path = model_l
     table, summary = tmp_path / "t.csv", tmp_path / "t.json"
@@ -142,6 +143,7 @@ def test_strain_table_cli_writes_table_and_summary(model_l, tmp_path):
     assert json.loads(summary.read_text())["model"] == "L"
 
 
+@pytest.mark.slow
 def test_strain_table_refuses_a_record_without_trajectory(tmp_path):
     out = tmp_path / "plain.json"
     assert main(["impact", "--model", "L", "--velocity", "0.1", "--radius", "5", "--out", str(out)]) == 0
