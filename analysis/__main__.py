@@ -25,22 +25,29 @@ import sys
 
 from diskimpact.csv_files import read_csv, write_csv
 
-from . import calibration_figures, figures, series, static_summary, summary, tables, temperature, theory
 from .base import UnreadableRecord
-from .fits import contact_time_fit
+
+# Each command imports what it needs when it runs: a workflow job pays for its own imports only
+# (matplotlib, scipy.integrate, MDAnalysis take seconds, paid by every one of the profile's jobs).
 
 
 def _table(args):
+    from . import tables
+
     results = tables.RecordTable(args.records).run().results
     write_csv(args.out, results["rows"], results["columns"])
 
 
 def _force_series(args):
+    from . import series
+
     rows = series.ForceCompression(args.records).run().results["rows"]
     write_csv(args.out, rows, series.COLUMNS)
 
 
 def _theory(args):
+    from . import theory
+
     rows = [{"impact_velocity": v,
              "gerl_zippelius_contact_time": float(theory.gerl_zippelius_contact_time(v)),
              "hertz_contact_time": theory.hertz_contact_time(v),
@@ -50,6 +57,8 @@ def _theory(args):
 
 
 def _summary(args):
+    from . import summary
+
     result = {
         "figure1": summary.cor_summary(read_csv(args.cor)),
         "decomposition": summary.decomposition(read_csv(args.cor)),
@@ -61,21 +70,30 @@ def _summary(args):
 
 
 def _figure1(args):
+    from . import figures
+
     figures.figure_cor_vs_velocity(read_csv(args.table), args.out)
 
 
 def _figure2(args):
+    from . import figures
+
     static_rows = read_csv(args.static) if args.static else None
     figures.figure_force_vs_compression(read_csv(args.table), args.out, static_rows)
 
 
 def _static_contact(args):
+    from . import static_summary
+
     rows = [row for path in args.runs for row in read_csv(path)]
     write_csv(args.out, rows)
     Path(args.summary).write_text(json.dumps(_finite_or_null(static_summary.static_summary(rows)), indent=2) + "\n")
 
 
 def _figure3(args):
+    from . import figures, summary
+    from .fits import contact_time_fit
+
     rows = read_csv(args.table)
     elastic = [r for r in rows if not summary.is_plastic(r)]
     fit = contact_time_fit([r["impact_velocity"] for r in elastic], [r["contact_time"] for r in elastic])
@@ -83,22 +101,27 @@ def _figure3(args):
 
 
 def _critical(args):
+    from diskimpact import models
+
+    from . import temperature
+
     rows = read_csv(args.sweep)
     table, replicas = temperature.critical_table(rows, args.high)
     write_csv(args.out, table)
     names = temperature.models_in(rows)
+    role = {m: models.get(m).role for m in names}   # the keys name each model's role, never the model
     laws = {m: temperature.linear_law(table, replicas, m) for m in names}
     result = {
         "definition": (f"smallest v where the sample-mean COR falls {temperature.critical.MARGIN} "
                        "below the T = 0 curve, interpolated in ln v; 68 % bootstrap interval"),
         "critical_velocity": table,
-        **{f"linear_law_model_{m}": law for m, law in laws.items() if law is not None},
-        **{f"exponent_model_{m}": temperature.exponent(rows, table, m) for m, law in laws.items()
+        **{f"linear_law_{role[m]}": law | {"model": m} for m, law in laws.items() if law is not None},
+        **{f"exponent_{role[m]}": temperature.exponent(rows, table, m) for m, law in laws.items()
            if law is not None},
         "super_elastic": temperature.super_elastic_census(rows, args.low),
         "tasaki_limit": temperature.TASAKI_LIMIT,
         "temperature_effect_high_velocity": {m: temperature.temperature_effect(rows, m) for m in names},
-        **{f"plastic_fraction_model_{m}": temperature.plastic_onset(rows, m) for m in names
+        **{f"plastic_fraction_{role[m]}": temperature.plastic_onset(rows, m) for m in names
            if temperature.plastic_onset(rows, m) is not None},
     }
     Path(args.summary).write_text(json.dumps(_finite_or_null(result), indent=2) + "\n")
@@ -118,20 +141,24 @@ def _finite_or_null(value):
 
 
 def _figure4(args):
+    from . import figures
+
     figures.figure_cor_vs_scaled_velocity(read_csv(args.sweep), read_csv(args.critical),
                                           args.out)
 
 
 def _figure5(args):
+    from . import figures
+
     summary_ = json.loads(Path(args.summary).read_text())
-    fits = {key[len("linear_law_model_"):]: value for key, value in summary_.items()
-            if key.startswith("linear_law_model_")}
+    fits = {value["model"]: value for key, value in summary_.items() if key.startswith("linear_law_")}
     figures.figure_critical_velocity(read_csv(args.critical), fits, args.out)
 
 
 def _figure6(args):
     from diskimpact import models
 
+    from . import figures
     from .configuration import inverted_corners, read_final_configuration
 
     record, final, initial, triangles, radius = read_final_configuration(args.record)
@@ -147,11 +174,15 @@ def _figure6(args):
 
 
 def _figure7(args):
+    from . import figures
+
     decomposition = json.loads(Path(args.summary).read_text()).get("decomposition") if args.summary else None
     figures.figure_a_vs_b(read_csv(args.table), args.out, decomposition)
 
 
 def _calibration(args):
+    from . import calibration_figures
+
     calibration_figures.write_outputs(args.table, args.outdir)
 
 

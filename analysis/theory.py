@@ -15,8 +15,6 @@ from dataclasses import dataclass
 import math
 
 import numpy as np
-from scipy.integrate import solve_ivp
-from scipy.optimize import brentq
 
 from diskimpact.defaults import POISSON_RATIO
 from diskimpact.hertz import gerl_zippelius_compression, hertz_compression, hertz_force  # noqa: F401 (public here too)
@@ -49,6 +47,8 @@ def quasistatic_impact(impact_velocity, damping=0.0, samples=2000):
 
     impact_velocity in c, damping A c / R (dimensionless). Returns a QuasistaticImpact.
     """
+    from scipy.integrate import solve_ivp  # scipy: imported where it is used (seconds for every analysis job)
+
     if not impact_velocity > 0:
         raise ValueError(f"impact_velocity must be > 0, got {impact_velocity!r}")
     if damping < 0:
@@ -78,6 +78,8 @@ def quasistatic_impact(impact_velocity, damping=0.0, samples=2000):
 
 def damping_for_cor(impact_velocity, cor):
     """The quasi-static damping A c/R that gives `cor` at `impact_velocity`."""
+    from scipy.optimize import brentq  # scipy: imported where it is used (seconds for every analysis job)
+
     if not 0 < cor < 1:
         raise ValueError(f"cor must lie in (0, 1), got {cor!r}")
     return brentq(lambda a: quasistatic_impact(impact_velocity, a).cor - cor, 0.0, 50.0, xtol=1e-12)
@@ -94,6 +96,8 @@ def hertz_contact_time(impact_velocity, poisson=POISSON_RATIO):
     Uses energy conservation: t = 2 int_0^h* dh / sqrt(v^2 - (2/pi) int_0^h f dh'), with
     the substitution h = h* (1 - u^2) to remove the turning-point singularity.
     """
+    from scipy.optimize import brentq  # scipy: imported where it is used (seconds for every analysis job)
+
     from scipy.integrate import quad
 
     def potential(eta):  # (2/pi) int_0^eta f, per unit mass term

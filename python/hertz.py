@@ -13,7 +13,6 @@ In the reduced units of model B and of the theory (R = Y = 1) F and h are F/(Y R
 import math
 
 import numpy as np
-from scipy.optimize import brentq
 
 from .defaults import POISSON_RATIO
 
@@ -61,6 +60,8 @@ def _force_at(compression, sigma, young, radius):
     def excess(force):
         return _compression(force, scale, young, math.log) - compression
 
+    from scipy.optimize import brentq  # imported where it is used: scipy.optimize takes 0.7 s
+
     return brentq(excess, 1e-300, top, xtol=1e-300, rtol=1e-14)
 
 
@@ -96,6 +97,8 @@ def quasistatic_compression(impact_velocity, mass, sigma=POISSON_RATIO, young=1.
     if _hertz_work(upper, sigma, young, radius) < energy:
         raise ValueError(f"impact_velocity {impact_velocity:g} needs a Hertz compression beyond "
                          f"R/2: too fast for the 2D Hertz estimate")
+    from scipy.optimize import brentq
+
     return brentq(lambda h: _hertz_work(h, sigma, young, radius) - energy, 1e-12, upper, rtol=1e-8)
 
 

@@ -74,7 +74,7 @@ def test_quick_sweep_finds_model_a_critical_velocity_at_each_temperature(quick_r
     critical = [row for row in read_rows(quick_results / "tables" / "critical_velocity.csv") if row["model"] == "A"]
     assert len(critical) >= 2
     assert all(0 < float(row["v_cr"]) < 1 for row in critical), critical
-    law = json.loads((quick_results / "tables" / "critical_velocity.json").read_text())["linear_law_model_A"]
+    law = json.loads((quick_results / "tables" / "critical_velocity.json").read_text())["linear_law_lattice"]
     assert law is not None and law["a"] < 0   # a hotter disk yields at a lower velocity
 
 
