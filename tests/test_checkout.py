@@ -89,7 +89,7 @@ def test_a_fresh_clone_reruns_nothing_committed_and_changes_no_committed_file(tm
     # the quick profile: planned whole, one figure built (its runs, tables and theory curves)
     counts = job_counts(snakemake("-n", "--config", "profile=quick").stdout)
     assert counts["impact"] > 0 and counts["samples"] > 0
-    assert {f"figure_{name}" for name in ("cor_vs_velocity", "contact_time", "a_vs_b")} <= set(counts)
+    assert {"figure1", "figure3", "figure7"} <= set(counts)
     figure = "results/quick/figures/fig3_contact_time.png"
     snakemake("-j2", "--config", "profile=quick", "--", figure)
     assert (clone / figure).stat().st_size > 1000
