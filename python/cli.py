@@ -53,6 +53,8 @@ def build_parser():
     impact.add_argument("--seed", type=int, default=None, help="seed of the internal motion (default 1)")
     impact.add_argument("--out", type=Path, default=None,
                         help="write the record here (FILE.json); series and final state go beside it")
+    impact.add_argument("--force", action="store_true",
+                        help="write over a record (and its side files) that exists already")
 
     sweep = commands.add_parser("sweep", help="run several seeds of one scene in one process")
     _add_scene_arguments(sweep)
@@ -60,6 +62,8 @@ def build_parser():
                        help=f"e.g. 1-10 or 1,4,7: distinct seeds in 1 .. 2^31-1, at most {MAX_SEEDS}")
     sweep.add_argument("--out", required=True,
                        help="record path with {seed} in it, e.g. runs/v0.1_s{seed}.json")
+    sweep.add_argument("--force", action="store_true",
+                       help="write over records (and their side files) that exist already")
 
     press = commands.add_parser("press", help="the static contact law: h(F) of the disk pressed onto the wall")
     press.add_argument("--model", required=True, help="a model with a static contact law: "
@@ -302,6 +306,7 @@ def _impact(args):
         if out.suffix != ".json":
             raise SceneError(f"--out must be a file path ending in .json, got {out}")
         _check_writable("--out", output_paths(out, args.trajectory is not None).values())
+        _refuse_existing(output_paths(out, args.trajectory is not None).values(), args.force)
     elif args.trajectory is not None:
         raise SceneError("--trajectory writes FILE.dump beside the record: give --out FILE.json")
     record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, tolerance=choice,
@@ -318,9 +323,10 @@ def _sweep(args):
         raise SceneError(f"--out must contain {{seed}} and end in .json, got {args.out!r}")
     args.first_seed = args.seeds[0]
     scenes = [_scene(args, seed) for seed in args.seeds]  # all validated before any run
-    _check_writable("--out", [path for seed in args.seeds
-                              for path in output_paths(Path(args.out.replace("{seed}", str(seed))),
-                                                       args.trajectory is not None).values()])
+    outputs = [path for seed in args.seeds
+               for path in output_paths(Path(args.out.replace("{seed}", str(seed))), args.trajectory is not None).values()]
+    _check_writable("--out", outputs)
+    _refuse_existing(outputs, args.force)
     for number, (scene, choice) in enumerate(scenes, 1):
         out = Path(args.out.replace("{seed}", str(scene.seed)))
         record = run_impact(scene, out, tags=dict(args.tag), verbose=args.verbose, tolerance=choice,
@@ -397,6 +403,15 @@ def _prepare(args):
     for line in model.prepare(settings, args.dir):
         print(line)
     return 0
+
+
+def _refuse_existing(paths, force):
+    """SceneError naming the first of `paths` that exists, unless `force`: a run never replaces a
+    record, or a file beside one, without being asked to."""
+    existing = [path for path in paths if Path(path).exists()]
+    if existing and not force:
+        raise SceneError(f"--out {existing[0]} exists already ({len(existing)} output file(s) in the way): "
+                         "pass --force to write over it, or choose another --out")
 
 
 def _check_writable(option, paths):

@@ -18,7 +18,7 @@ rule impact:
     resources:
         runtime=120,
     shell:
-        "printf '%s\\n' {params.job:q} | {DISKIMPACT} impact --scene - --out {output.record:q} > /dev/null 2> {log:q}"
+        "printf '%s\\n' {params.job:q} | {DISKIMPACT} impact --scene - --force --out {output.record:q} > /dev/null 2> {log:q}"
 
 
 rule samples:
@@ -37,4 +37,4 @@ rule samples:
     resources:
         runtime=240,
     shell:
-        "printf '%s\\n' {params.job:q} | {DISKIMPACT} sweep --scene - --out {params.pattern:q} > /dev/null 2> {log:q}"
+        "printf '%s\\n' {params.job:q} | {DISKIMPACT} sweep --scene - --force --out {params.pattern:q} > /dev/null 2> {log:q}"

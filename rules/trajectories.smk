@@ -28,7 +28,7 @@ rule trajectory_impact:
     resources:
         runtime=120,
     shell:
-        "printf '%s\\n' {params.job:q} | {DISKIMPACT} impact --scene - --out {output.record:q} > /dev/null 2> {log:q}"
+        "printf '%s\\n' {params.job:q} | {DISKIMPACT} impact --scene - --force --out {output.record:q} > /dev/null 2> {log:q}"
 
 
 rule trajectory_table:

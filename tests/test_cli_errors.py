@@ -264,9 +264,30 @@ def test_a_failed_rerun_keeps_the_old_record_untouched(model, good, failing, tmp
     assert main(["impact", "--model", model, "--velocity", "0.1", *good, "--out", str(out)]) == 0
     kept = _snapshot(tmp_path)
     capsys.readouterr()
-    assert main(["impact", "--model", model, "--velocity", "0.1", *failing, "--out", str(out)]) == 1
+    assert main(["impact", "--model", model, "--velocity", "0.1", *failing, "--force", "--out", str(out)]) == 1
     _one_error_line(capsys.readouterr(), "diskimpact: run failed, no COR reported:")
     assert _snapshot(tmp_path) == kept
+
+
+def test_an_existing_record_is_written_over_only_with_force(tmp_path, capsys):
+    out = tmp_path / "a.json"
+    run = ["impact", "--model", "A", "--radius", "4", "--velocity", "0.1", "--out", str(out)]
+    assert main(run) == 0
+    kept = _snapshot(tmp_path)
+    capsys.readouterr()
+    assert main([*run[:-2], "--velocity", "0.2", "--out", str(out)]) == 2
+    _one_error_line(capsys.readouterr(), f"diskimpact: error: --out {out} exists already")
+    assert _snapshot(tmp_path) == kept
+    (tmp_path / "a.npz").unlink()            # a side file in the way counts too, and so does a lone one
+    assert main([*run[:-2], "--out", str(tmp_path / "a.json")]) == 2
+    assert main([*run, "--force"]) == 0 and (tmp_path / "a.npz").exists()
+    capsys.readouterr()
+    pattern = str(tmp_path / "s{seed}.json")
+    sweep = ["sweep", "--model", "A", "--radius", "4", "--velocity", "0.1", "--temperature", "0.01", "--seeds", "1-2",
+             "--out", pattern]
+    (tmp_path / "s2.final.data").write_text("in the way")
+    assert main(sweep) == 2 and not (tmp_path / "s1.json").exists()
+    assert "s2.final.data exists already" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("model, knobs", [("A", {"radius": 5}), ("B", {"modes": 10}), ("L", {"radius": 5})])
