@@ -251,8 +251,49 @@ def build_parser():
     return parser
 
 
+# The arguments a command writes (all others it reads); a figure also writes OUT with .pdf.
+OUTPUT_ARGUMENTS = {"critical": ("out", "summary"), "static-contact": ("out", "summary"),
+                    "trajectory": ("out", "summary"), "calibration": ("outdir",)}
+
+
+def outputs_and_inputs(args):
+    """(the files the command `args` will write, the files it names to read), as given."""
+    from diskimpact import paths
+
+    names = OUTPUT_ARGUMENTS.get(args.command, ("out",))
+    outputs = [getattr(args, name) for name in names]
+    if args.command == "calibration":
+        outputs = [args.outdir / name for name in paths.CALIBRATION_OUTPUTS]
+    elif args.command.startswith("figure"):
+        outputs.append(Path(args.out).with_suffix(".pdf"))
+    inputs = []
+    for name, value in vars(args).items():
+        if name not in names:
+            inputs += [v for v in (value if isinstance(value, list) else [value]) if isinstance(v, Path)]
+    return outputs, inputs
+
+
+def check_outputs(args):
+    """The one-line reason the command cannot write what it is asked to, or None: two outputs on
+    one path, or an output that is one of its inputs (either would lose data)."""
+    outputs, inputs = outputs_and_inputs(args)
+    seen = {}
+    for path in outputs:
+        key = Path(path).resolve()
+        if key in seen:
+            return f"two outputs on one path: {seen[key]} and {path}"
+        seen[key] = path
+    read = {Path(path).resolve(): path for path in inputs}
+    clash = next((path for path in outputs if Path(path).resolve() in read), None)
+    return None if clash is None else f"the output {clash} is one of the inputs: it would be overwritten"
+
+
 def main(argv=None):
     args = build_parser().parse_args(argv)
+    problem = check_outputs(args)
+    if problem:
+        print(f"diskimpact.analysis: error: {problem}", file=sys.stderr)
+        return 2
     try:
         args.func(args)
     except UnreadableRecord as error:

@@ -253,3 +253,23 @@ def test_a_record_made_before_a_knob_existed_is_read_with_the_knob_at_its_defaul
     _write(path, data)
     with pytest.raises(RecordError, match="param_units"):
         load_record(path)
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["trajectory", "r.json", "o.csv", "o.csv"], "two outputs on one path: o.csv and o.csv"),
+    (["trajectory", "r.json", "sub/../o.csv", "o.csv"], "two outputs on one path"),
+    (["table", "a.json", "a.json", "b.json"], "the output a.json is one of the inputs"),
+    (["critical", "sweep.csv", "sweep.csv", "s.json", "--high", "0.1", "--low", "0.01"], "is one of the inputs"),
+    (["figure1", "t.pdf", "t.png"], "the output t.pdf is one of the inputs"),
+    (["figure7", "t.csv", "f.png", "--summary", "f.png"], "the output f.png is one of the inputs"),
+    (["calibration", "out/speedup.csv", "out"], "the output out/speedup.csv is one of the inputs"),
+])
+def test_an_analysis_command_never_writes_over_its_own_input_or_output(argv, message, tmp_path, monkeypatch, capsys):
+    from diskimpact.analysis.__main__ import main as analysis_main
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "sub").mkdir()
+    assert analysis_main(argv) == 2
+    err = capsys.readouterr().err
+    assert message in err and len(err.strip().splitlines()) == 1, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["sub"]
