@@ -196,7 +196,7 @@ def _scene(args, seed):
         scene, choice = _scene_of_flags(args, seed)
     check_step_budget(scene)
     if args.trajectory is not None:
-        check_every(args.trajectory, scene.sample_every)
+        check_every(args.trajectory, scene.sample_every, scene.max_steps)
     return scene, choice
 
 

@@ -27,7 +27,7 @@ def run_impact(scene, out=None, tags=None, verbose=False, tolerance=None, trajec
         return record
     if out is None:
         raise TrajectoryError("--trajectory writes its dump beside the record: give --out FILE.json")
-    check_every(trajectory, scene.sample_every)
+    check_every(trajectory, scene.sample_every, scene.max_steps)
     dump = staged_trajectory(Path(out))
     try:
         started = time.perf_counter()

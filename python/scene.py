@@ -16,6 +16,7 @@ __all__ = ["Scene", "SceneError", "MIN_VELOCITY", "MAX_TEMPERATURE", "check_step
 
 MIN_VELOCITY = 1e-6
 MAX_TEMPERATURE = 1.0  # T0 = m c^2 / k_B: thermal speeds of c tear any disk apart
+MAX_DT = 1.0           # model time units, as the config's schema bounds it (its ladders stop at 0.08)
 
 FLOAT_FIELDS = ("impact_velocity", "temperature", "dt", "wall_decay", "wall_strength_ratio", "gap_tolerance",
                 "energy_drift_bound")
@@ -129,7 +130,8 @@ def _validate_shared(scene):
              f"temperature must be a number in [0, {MAX_TEMPERATURE:g}] (units of T0), got {scene.temperature!r}")
     _require(isinstance(scene.seed, int) and not isinstance(scene.seed, bool) and 0 < scene.seed < 2**31,
              f"seed must be an integer in 1 .. 2^31-1, got {scene.seed!r}")
-    _require(is_number(scene.dt) and scene.dt > 0, f"dt must be a finite number > 0, got {scene.dt!r}")
+    _require(is_number(scene.dt) and 0 < scene.dt <= MAX_DT, f"dt must be a number in (0, {MAX_DT:g}] (the model's time "
+             f"unit: {MAX_DT:g} is far past any step the calibration found stable), got {scene.dt!r}")
     _require(is_number(scene.wall_decay) and scene.wall_decay > 0,
              f"wall_decay must be a finite number > 0, got {scene.wall_decay!r}")
     if scene.spec.wall_decay_limits is not None:

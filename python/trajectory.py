@@ -82,11 +82,14 @@ def frame_steps(steps, every):
     return written
 
 
-def check_every(every, sample_every):
+def check_every(every, sample_every, max_steps=None):
     """Raise TrajectoryError unless `every` is a positive multiple of sample_every (the steps at
-    which every model checks its state, and so may write a frame)."""
+    which every model checks its state, and so may write a frame), and no more than max_steps."""
     if not (isinstance(every, int) and not isinstance(every, bool) and every >= 1):
         raise TrajectoryError(f"--trajectory must be a positive integer (steps between frames), got {every!r}")
+    if max_steps is not None and every > max_steps:
+        raise TrajectoryError(f"--trajectory {every} is more steps between frames than the run may take "
+                              f"(max_steps = {max_steps})")
     if every % sample_every:
         raise TrajectoryError(f"--trajectory {every} must be a multiple of the sample interval "
                               f"({sample_every} steps), where every model looks at its state")

@@ -62,3 +62,12 @@ def test_a_scene_flag_beside_the_job_is_refused(tmp_path, capsys):
     assert "do not give --radius" in capsys.readouterr().err
     with pytest.raises(SceneError):
         read_job('{"scene": 1}', "x")
+
+
+def test_the_command_line_bounds_dt_and_the_trajectory_as_the_config_does(tmp_path, capsys):
+    assert main(["impact", "--model", "A", "--radius", "4", "--velocity", "0.1", "--dt", "2"]) == 2
+    assert "dt must be a number in (0, 1]" in capsys.readouterr().err
+    assert main(["impact", "--model", "A", "--radius", "4", "--velocity", "0.1", "--trajectory", "1000000000000",
+                 "--out", str(tmp_path / "t.json")]) == 2
+    assert "more steps between frames than the run may take (max_steps = 20000000)" in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []

@@ -81,7 +81,7 @@ def test_same_seed_same_record_and_a_thermal_run_ends_back_at_its_start_height()
 
 def test_a_step_beyond_the_stability_limit_stops_with_an_error():
     with pytest.raises(InstabilityError):
-        run_impact(scene(dt=1.5, max_steps=2000))
+        run_impact(scene(dt=1.0, max_steps=2000))   # omega_max dt = 3 > 2: velocity Verlet blows up
 
 
 def test_model_l_runs_through_the_command_line_and_the_record(tmp_path, capsys):
