@@ -55,10 +55,20 @@ def validate(config, schema):
     if not isinstance(schema, dict):
         schema = load_schema(schema)
     errors = list(StrictValidator(schema).iter_errors(config))
-    if not errors:
-        return
-    error = jsonschema.exceptions.best_match(errors)
-    raise ConfigError(f"config: {key_name(error.absolute_path)}: {_explain(error)}")
+    if errors:
+        error = jsonschema.exceptions.best_match(errors)
+        raise ConfigError(f"config: {key_name(error.absolute_path)}: {_explain(error)}")
+    _check_loads(config)
+
+
+def _check_loads(config):
+    """What a schema cannot say of a static law's loads [first, last, count]: first <= last, as
+    `diskimpact press` requires."""
+    for name, profile in config.get("profiles", {}).items():
+        loads = profile.get("static_contact", {}).get("loads")
+        if loads and loads[0] > loads[1]:
+            raise ConfigError(f"config: profiles.{name}.static_contact.loads: the first load {loads[0]!r} is above "
+                              f"the last {loads[1]!r} (they are [first, last, count], log-spaced)")
 
 
 def _explain(error):

@@ -32,6 +32,7 @@ LATE_FAILURES = [
     (QUICK + ("temperature_sweep", "models", 0, "thermal", "dt"), 1e6, r"thermal\.dt"),
     (QUICK + ("static_contact", "loads"), [1e-4, float("nan"), 3], r"loads\[1\]"),
     (QUICK + ("static_contact", "loads"), [1e-4, 1e-2, 3.0], r"loads\[2\].*integer"),
+    (QUICK + ("static_contact", "loads"), [1e-2, 1e-4, 3], r"static_contact\.loads: the first load 0\.01 is above the last"),
     (("verification", "parts"), 2.0, r"verification\.parts.*integer"),
     (("calibration", "bases", 0, "thermal", "samples"), 3.0, r"bases\[0\]\.thermal\.samples"),
     (("results",), "", r"results: is empty"),
