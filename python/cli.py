@@ -203,8 +203,7 @@ def _scene(args, seed):
 def _scene_of_flags(args, seed):
     if args.model is None or args.velocity is None:
         raise SceneError("give --model and --velocity (or the whole job as --scene FILE)")
-    knobs = {name[len("knob_"):]: value for name, value in vars(args).items()
-             if name.startswith("knob_") and value is not None}
+    knobs = _given_knobs(args)
     scene = Scene(model=args.model, impact_velocity=args.velocity,
                   temperature=0.0 if args.temperature is None else args.temperature,
                   seed=seed, dt=args.dt, wall_decay=args.wall_decay, **knobs)
@@ -353,10 +352,7 @@ def _press(args):
     if not model.presses:
         raise SceneError(f"model {model.name} has no static contact law (those that have: "
                          f"{', '.join(m.name for m in models.all_models() if m.presses)})")
-    settings = _knob_settings(args, model)
-    wall_decay = model.default_wall_decay if args.wall_decay is None else args.wall_decay
-    Scene(model=model.name, impact_velocity=0.1, wall_decay=wall_decay, **settings)  # checks knobs and wall
-    settings["wall_decay"] = float(wall_decay)
+    settings = _model_settings(args, model)
     count = args.loads[2]
     if count != int(count):
         raise SceneError(f"--loads: the count must be a whole number, got {count:g}")
@@ -378,26 +374,25 @@ def _press(args):
     return 0
 
 
-def _knob_settings(args, model):
-    """{knob: value} of `model` from the knob flags (defaults where not given); SceneError for a
-    flag of another model's knob."""
-    given = {name[len("knob_"):]: value for name, value in vars(args).items()
-             if name.startswith("knob_") and value is not None}
-    own = {knob.name for knob in model.knobs}
-    stray = sorted(set(given) - own)
-    if stray:
-        raise SceneError(f"model {model.name} has no setting {stray[0]!r} (its knobs: {', '.join(sorted(own)) or 'none'})")
-    return {knob.name: given.get(knob.name, knob.default) for knob in model.knobs}
+def _given_knobs(args):
+    """{knob: value} of the knob flags given."""
+    return {name[len("knob_"):]: value for name, value in vars(args).items()
+            if name.startswith("knob_") and value is not None}
+
+
+def _model_settings(args, model):
+    """The knobs of `model` (defaults where not given) and its wall_decay, from the flags, as
+    Scene checks them (a knob of another model, a bad value or wall is refused there); the
+    impact velocity only completes the scene and is not used."""
+    scene = Scene(model=model.name, impact_velocity=0.1, wall_decay=args.wall_decay, **_given_knobs(args))
+    return dict(scene.knobs) | {"wall_decay": scene.wall_decay}
 
 
 def _prepare(args):
     model = models.get(args.model)
     if not model.prepares:
         raise SceneError(f"model {model.name} has no LAMMPS deck to prepare files for")
-    settings = _knob_settings(args, model)
-    wall_decay = model.default_wall_decay if args.wall_decay is None else args.wall_decay
-    Scene(model=model.name, impact_velocity=0.1, wall_decay=wall_decay, **settings)  # validates the numbers
-    settings["wall_decay"] = float(wall_decay)
+    settings = _model_settings(args, model)
     _check_writable("--dir", model.prepared_files(settings, args.dir))
     args.dir.mkdir(parents=True, exist_ok=True)
     for line in model.prepare(settings, args.dir):
