@@ -58,6 +58,7 @@ profiles:
 
   paper:               # the seed's settings; time steps chosen by --tolerance from results/calibration
     results: results
+    side_files: read               # only the .npz and .final.data a figure reads are kept (.gitignore): 0.5 GB otherwise
     cor_vs_velocity:
       tolerance: 1.0e-4            # figure 1 quotes CORs to 4 digits
       velocities: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.25]

@@ -83,9 +83,14 @@ settle([OUT], runs=f"{OUT}/runs")
 COR = PROFILE["cor_vs_velocity"]
 SWEEP = PROFILE["temperature_sweep"]
 
-# Every record of the sheet, and the series and final configurations a table or figure reads
-# (rule all asks for each: see there).
-RUN_FILES = records(SHEET.rows) + beside(study_records("force_vs_compression"), "series") + \
-    beside(study_records("deformed_example"), "series") + beside(study_records("deformed_example"), "final")
+# Every record of the sheet with its series and final configuration (rule all asks for each: see
+# there), so that a deleted one is made again; a profile with side_files: read keeps only those a
+# table or figure reads (figure 2's series, figure 6's disk).
+RUN_FILES = records(SHEET.rows)
+if PROFILE.get("side_files", "all") == "all":
+    RUN_FILES += beside(RUN_FILES, "series") + beside(RUN_FILES, "final")
+else:
+    RUN_FILES += beside(study_records("force_vs_compression"), "series") + \
+        beside(study_records("deformed_example"), "series") + beside(study_records("deformed_example"), "final")
 
 FIGURES = [path for number in paths.FIGURES for path in paths.figure_files(OUT, number)]

@@ -152,6 +152,12 @@ $defs:
     additionalProperties: false
     properties:
       results: {type: string, minLength: 1}
+      side_files:
+        enum: [all, read]
+        description: >
+          which side files of the records (.npz, .final.data) the workflow asks for, so that a
+          deleted one is made again: `all` (the default), or `read`, only those a table or figure
+          reads (a profile whose other side files are not kept: the paper's, see .gitignore)
       cor_vs_velocity:
         type: object
         required: [velocities, models]

@@ -40,6 +40,9 @@ def test_changing_one_velocity_reruns_only_its_jobs(workflow, quick_results, tmp
     ("runs/temperature_sweep/*/s2.json", {"samples", "sweep_table", "critical_velocity", "figure4"}),
     ("runs/deformed_example/*.npz", {"impact", "figure6"}),
     ("static/L_R*.csv", {"static_contact_run", "static_contact_table", "figure2"}),
+    # side files no table reads: a declared output of their impact, asked for by rule all
+    ("runs/cor_vs_velocity/*.npz", {"impact"}),
+    ("runs/temperature_sweep/*/s1.final.data", {"samples"}),
 ])
 def test_a_deleted_run_is_rebuilt_with_what_reads_it(workflow, quick_results, tmp_path, pattern, reruns):
     deleted = sorted(quick_results.glob(pattern))[-1]
