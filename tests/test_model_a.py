@@ -145,3 +145,24 @@ def test_thermal_contact_ends_only_back_at_the_start_height(small_scene, tmp_pat
     assert series["compression"][-1] <= series["compression"][0]
     assert record.settings["gap"] == pytest.approx(record.settings["gap_formula"])
     assert record.settings["gap"] > 3 * 0.02**0.5
+
+
+def test_the_static_minimiser_converges_on_a_small_disk_where_conjugate_gradients_stall(tmp_path):
+    """R = 5 at F/(YR) = 1e-3: the deck's cg stops at the energy's round-off with a force norm
+    25x its tolerance; the force-only line search that follows reaches it, on the same
+    equilibrium as a load 5e-7 away that cg relaxes by itself."""
+    from diskimpact import units
+    from diskimpact.model_a.minimize import press_disk
+    from diskimpact.network.lattice import build_disk
+
+    disk = build_disk(5)
+    results = {}
+    for load in (1e-3, 1e-3 * (1 - 5e-7)):
+        force = load * units.LATTICE_YOUNG * disk.radius
+        scratch = tmp_path / f"{load!r}"
+        scratch.mkdir()
+        positions, h, _, _, wall_force = press_disk(disk, force, 100.0, 50.0, scratch)
+        assert wall_force == pytest.approx(force, rel=1e-8)
+        results[load] = h
+    stalled, relaxed = results.values()
+    assert stalled == pytest.approx(relaxed, rel=1e-5)

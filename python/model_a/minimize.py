@@ -1,5 +1,12 @@
 """Model A pressed quasi-statically onto the wall: its nonlinear springs relaxed by LAMMPS
-minimize on lammps_inputs/static_A.lmp (the exact exponential wall, stopped at a force norm of 1e-9 F)."""
+minimize on lammps_inputs/static_A.lmp (the exact exponential wall, stopped at a force norm of 1e-9 F).
+
+The deck's conjugate gradients find the minimum by energy; on a small disk they can stall
+where the energy no longer changes in its last digit (R = 5 at F/(YR) = 1e-3: a force norm of
+1.4e-10, 25 times the tolerance, "linesearch alpha is zero" in every restart). Where that
+happens, the same LAMMPS instance goes on with `min_modify line forcezero` (a line search on
+the force alone) to the same tolerance. A load the deck relaxes is untouched by this.
+"""
 
 from pathlib import Path
 
@@ -29,13 +36,15 @@ def press_disk(disk, force, wall_decay, wall_strength, scratch):
     lmp = lammps_class()(cmdargs=args)
     try:
         lmp.file(str(STATIC_DECK))
+        values = _results(Path(f"{out}.result.txt"))
+        if float(values["fnorm"]) > float(values["ftol"]):
+            values = _finish_by_force(lmp, Path(f"{out}.final.data"))
         ids = lmp.numpy.extract_atom("id").copy()
         positions = lmp.numpy.extract_atom("x")[:, :2].copy()[np.argsort(ids)]
     except Exception as error:  # the lammps module raises a bare Exception
         raise ModelError(f"LAMMPS failed in {STATIC_DECK.name}: {' '.join(str(error).split())}") from None
     finally:
         lmp.close()
-    values = dict(line.split() for line in Path(f"{out}.result.txt").read_text().splitlines() if line.strip())
     if float(values["fnorm"]) > float(values["ftol"]):
         raise ModelError(f"{STATIC_DECK.name}: minimize stopped at force norm {float(values['fnorm']):.3g} above its "
                          f"tolerance {float(values['ftol']):.3g} after {values['iterations']} iterations "
@@ -43,3 +52,20 @@ def press_disk(disk, force, wall_decay, wall_strength, scratch):
     ycm, ymin = float(values["ycm"]), float(values["ymin"])
     return (positions, disk.rim_depth - (ycm - ymin), int(values["iterations"]), float(values["fmax"]),
             float(values["wall_force"]))
+
+
+def _results(path):
+    """{name: text} of the deck's result file (ycm, ymin, wall_force, fnorm, fmax, ftol, iterations)."""
+    return dict(line.split() for line in path.read_text().splitlines() if line.strip())
+
+
+def _finish_by_force(lmp, final_data):
+    """Go on from where the deck's minimize stalled with a force-only line search, to the
+    deck's own tolerance; rewrite its final data file; the result file's values, measured again."""
+    lmp.commands_list(["min_modify line forcezero",
+                       "minimize 0.0 ${target} ${maxiter} $(10*v_maxiter)",
+                       f"write_data {deck_word(final_data)} nocoeff nofix"])
+    measured = {"ycm": lmp.extract_variable("ycm"), "ymin": lmp.extract_variable("ymin"),
+                "wall_force": lmp.extract_variable("fwall"), "fnorm": lmp.get_thermo("fnorm"),
+                "fmax": lmp.get_thermo("fmax"), "ftol": lmp.extract_variable("target")}
+    return {name: repr(float(value)) for name, value in measured.items()} | {"iterations": str(int(lmp.get_thermo("step")))}
