@@ -223,6 +223,7 @@ def _scene_of_flags(args, seed):
 
 
 def main(argv=None):
+    args = None
     try:
         args = build_parser().parse_args(argv)
         if args.command == "models":
@@ -241,7 +242,9 @@ def main(argv=None):
         print(f"diskimpact: error: {_one_line(error)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except (InstabilityError, ContactNotOverError, ModelError) as error:
-        print(f"diskimpact: run failed, no COR reported: {_one_line(error)}", file=sys.stderr)
+        command = getattr(args, "command", None)
+        said = "run failed, no COR reported" if command in ("impact", "sweep") else f"{command} failed, nothing written"
+        print(f"diskimpact: {said}: {_one_line(error)}", file=sys.stderr)
         return EXIT_RUN_FAILED
     except OSError as error:  # a disk that filled up or went away while the outputs were written
         print(f"diskimpact: run failed, nothing written: {_one_line(error)}", file=sys.stderr)
@@ -353,13 +356,10 @@ def _press(args):
         raise SceneError(f"model {model.name} has no static contact law (those that have: "
                          f"{', '.join(m.name for m in models.all_models() if m.presses)})")
     settings = _model_settings(args, model)
-    count = args.loads[2]
-    if count != int(count):
-        raise SceneError(f"--loads: the count must be a whole number, got {count:g}")
     try:
         loads = static_law.log_spaced(*args.loads)
     except ValueError as error:
-        raise SceneError(str(error)) from None
+        raise SceneError(f"--{error}") from None
     if args.out.suffix != ".csv":
         raise SceneError(f"--out must be a file path ending in .csv, got {args.out}")
     _check_writable("--out", [args.out, args.out.with_suffix(".json")])

@@ -38,10 +38,23 @@ def log_constant(load, compression):
     return math.log(4.0 * math.pi / load) - math.pi * compression / load
 
 
+# The loads a static law may ask for, as the config's schema bounds them (static_contact.loads):
+# at F/(YR) = 1 model L reports h/R = 0.47, at 1e3 h/R = 0.87 with its wall overflowing, and
+# model A's points go through the wall; the paper's law stops at 1e-2.
+MAX_LOAD = 0.1
+MAX_LOAD_COUNT = 100
+
+
 def log_spaced(first, last, count):
-    """`count` loads from `first` to `last`, log-spaced; ValueError unless 0 < first <= last, count >= 1."""
-    if not (0 < first <= last and count >= 1):
-        raise ValueError(f"loads: need 0 < first <= last and count >= 1, got {first}, {last}, {count}")
+    """`count` loads from `first` to `last`, log-spaced; ValueError unless 0 < first <= last <=
+    MAX_LOAD and count is a whole number in 1 .. MAX_LOAD_COUNT."""
+    if not all(math.isfinite(value) for value in (first, last, count)) or not 0 < first <= last:
+        raise ValueError(f"loads: need 0 < first <= last, got {first:g}, {last:g}")
+    if last > MAX_LOAD:
+        raise ValueError(f"loads: F/(YR) = {last:g} is past the static law's range (at most {MAX_LOAD:g}: "
+                         "beyond, the disk is crushed, h/R > 0.1)")
+    if count != int(count) or not 1 <= count <= MAX_LOAD_COUNT:
+        raise ValueError(f"loads: the count must be a whole number in 1 .. {MAX_LOAD_COUNT}, got {count:g}")
     return [float(x) for x in np.geomspace(first, last, int(count))]
 
 

@@ -13,6 +13,7 @@ from pathlib import Path
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 import pytest
+import yaml
 
 from diskimpact import models
 from diskimpact.cli import main
@@ -204,7 +205,22 @@ EXTREMES = {
     "prepare radius 100000": ["prepare", "--radius", "100000", "--dir", "big"],
     "prepare wall decay 1e300": ["prepare", "--wall-decay", "1e300", "--dir", "inf"],
     "prepare 1e9 table points": ["prepare", "--table-points", "1000000000", "--dir", "table"],
+    "press 1e9 loads": ["press", "--model", "L", "--loads", "1e-4", "1e-2", "1e9", "--out", "s.csv"],
+    "press 2.5 loads": ["press", "--model", "L", "--loads", "1e-4", "1e-2", "2.5", "--out", "s.csv"],
+    "press a load of 1e3": ["press", "--model", "L", "--loads", "1e-4", "1e3", "2", "--out", "s.csv"],
+    "press A at a load of 1e2": ["press", "--model", "A", "--loads", "1e-4", "1e2", "3", "--out", "s.csv"],
+    "press first above last": ["press", "--model", "L", "--loads", "1e-2", "1e-4", "3", "--out", "s.csv"],
+    "press NaN load": ["press", "--model", "L", "--loads", "nan", "1e-2", "3", "--out", "s.csv"],
 }
+
+
+def test_the_command_line_bounds_static_loads_as_the_config_schema_does():
+    from diskimpact import paths, static_law
+
+    schema = yaml.safe_load(paths.schema("config.schema.yaml").read_text())
+    first, last, count = schema["$defs"]["profile"]["properties"]["static_contact"]["properties"]["loads"]["prefixItems"]
+    assert first["maximum"] == last["maximum"] == static_law.MAX_LOAD
+    assert count["maximum"] == static_law.MAX_LOAD_COUNT
 
 
 @pytest.mark.parametrize("argv", EXTREMES.values(), ids=EXTREMES.keys())
