@@ -2,12 +2,15 @@
 
 import sys
 
-from ..models import Knob, SceneError
+from ..models import Knob, RunCost, SceneError
 from ..network.lattice import build_disk
 from ..network.network_model import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
 from ..trajectory import TrajectoryError
 
 FORMS = ("verlet", "modes")
+# benchmarks/run_cost.py, per form: verlet at R = 4 to 30; modes at R = 8 and 12, windows 6 and 800 d0
+COSTS = {"verlet": RunCost(step_seconds=1.1e-4, work_seconds=9.9e-9, memory_base=53e6, memory_per_work=2200),
+         "modes": RunCost(step_seconds=0.0, work_seconds=1.7e-9, memory_base=64e6)}   # memory: memory_bytes
 
 
 class LinearLatticeModel(SpringNetworkModel):
@@ -28,6 +31,33 @@ class LinearLatticeModel(SpringNetworkModel):
         Knob("window", 6.0, "d0", "form modes: the wall acts on the sites within this rest height of the lowest "
              "(a run stops with an error if another site comes within the wall's reach)", minimum=0.5, maximum=800),
     )
+
+    def cost(self, scene):
+        return COSTS[scene.form]
+
+    def run_work(self, scene):
+        """Verlet: its points; modes: the window's sites times the modes (the wall's kicks
+        project onto every mode each step)."""
+        if scene.form != "modes":
+            return super().run_work(scene)
+        from .normal_modes import MAX_RADIUS
+
+        if scene.radius > MAX_RADIUS:  # validate refuses it; count no big disk for it
+            return super().run_work(scene)
+        rest = build_disk(scene.radius, float(scene.lattice_angle)).positions[:, 1]
+        window_sites = int(((rest - rest.min()) <= scene.window).sum())
+        return window_sites * (2 * len(rest) - 3), "window site-modes"
+
+    def memory_bytes(self, scene):
+        """Verlet: per point; modes: the dense stiffness matrix of the 2N coordinates and its
+        eigenvectors, with LAPACK's work space (four 2N x 2N arrays)."""
+        if scene.form != "modes":
+            return super().memory_bytes(scene)
+        coordinates = 2 * super().run_work(scene)[0]
+        return COSTS["modes"].memory_base + 4 * 8 * coordinates ** 2
+
+    def trajectory_sites(self, scene):
+        return super().run_work(scene)[0]
 
     def validate(self, scene):
         if scene.form != "modes":

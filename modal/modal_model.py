@@ -4,7 +4,7 @@ import functools
 import math
 
 from .. import defaults
-from ..models import Knob, Model, SceneError
+from ..models import Knob, Model, RunCost, SceneError
 from .modes import MAX_MODES
 from .schemes import INTEGRATORS
 
@@ -45,6 +45,8 @@ class ModalModel(Model):
     # a R: below 10 the wall reaches the upper half of the rim, which the rim integral leaves
     # out (exp(-a R) at phi = pi/2); 1e5 (200 times the paper's) needs ~1e4 quadrature points.
     wall_decay_limits = (10.0, 1e5)
+    # benchmarks/run_cost.py: 40 to 2000 modes, yoshida4 (the mode tables built or cached apart)
+    run_cost = RunCost(step_seconds=4.5e-5, work_seconds=2.0e-7, memory_base=82e6, memory_per_work=12e3)
 
     def validate(self, scene):
         """The contact window needs the 2D Hertz estimate of the compression, which holds up to
@@ -68,6 +70,14 @@ class ModalModel(Model):
 
     def work(self, record):
         return record.settings["mode_count"], "mode-steps"
+
+    def run_work(self, scene):
+        return scene.modes, "modes"
+
+    def trajectory_sites(self, scene):
+        from .sites import ring_sizes
+
+        return int(sum(ring_sizes()))
 
     def legend_label(self, params):
         return f"{self.label}, {params['modes']} modes"

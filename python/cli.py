@@ -22,7 +22,7 @@ from pathlib import Path
 import sys
 import tempfile
 
-from . import models, movie, paths
+from . import budget, models, movie, paths
 from .errors import ContactNotOverError, InstabilityError, ModelError
 from .job import MAX_SEEDS, job_scene, read_job
 from .runner import run_impact
@@ -132,6 +132,14 @@ def _add_scene_arguments(parser):
                         help="write every site every EVERY steps (a multiple of 20) and at the end to "
                              "FILE.dump beside the record: a LAMMPS dump that OVITO opens and MDAnalysis "
                              "reads (off by default)")
+    budget_ = parser.add_argument_group("cost budget (a command whose runs would exceed one is refused before "
+                                        "they start; the estimates are low ones)")
+    budget_.add_argument("--max-hours", type=float, default=budget.MAX_HOURS, metavar="H",
+                         help=f"time of the command's runs on one core (default {budget.MAX_HOURS:g})")
+    budget_.add_argument("--max-memory", type=float, default=budget.MAX_MEMORY_GB, metavar="GB",
+                         help=f"memory of its largest run (default {budget.MAX_MEMORY_GB:g})")
+    budget_.add_argument("--max-dump", type=float, default=budget.MAX_DUMP_GB, metavar="GB",
+                         help=f"size of its trajectory dumps (default {budget.MAX_DUMP_GB:g})")
     _add_knob_arguments(parser)
 
 
@@ -268,7 +276,9 @@ def describe_models():
             lines.append(f"    {knob.name:<18} default {default} {knob.unit}{bounds}  ({knob.help})")
     lines.append(f"every model: impact velocity in [{MIN_VELOCITY:g}, 1) c, temperature in [0, {MAX_TEMPERATURE:g}] T0; "
                  f"a scene whose run would take more than max_steps ({SHARED_FIELDS['max_steps'][0]:g}) steps "
-                 "is refused before it starts")
+                 "is refused before it starts, as is one over its cost budget (--max-hours "
+                 f"{budget.MAX_HOURS:g} on one core, --max-memory {budget.MAX_MEMORY_GB:g} GB, --max-dump "
+                 f"{budget.MAX_DUMP_GB:g} GB by default)")
     return "\n".join(lines)
 
 
@@ -303,6 +313,7 @@ def _impact(args):
     _read_job(args)
     seed = args.job["scene"].get("seed", 1) if args.scene else (1 if args.seed is None else args.seed)
     scene, choice = _scene(args, seed)
+    _check_budget(args, [scene])
     out = args.out
     if out is not None:
         if out.suffix != ".json":
@@ -325,6 +336,7 @@ def _sweep(args):
         raise SceneError(f"--out must contain {{seed}} and end in .json, got {args.out!r}")
     args.first_seed = args.seeds[0]
     scenes = [_scene(args, seed) for seed in args.seeds]  # all validated before any run
+    _check_budget(args, [scene for scene, _ in scenes])
     outputs = [path for seed in args.seeds
                for path in output_paths(Path(args.out.replace("{seed}", str(seed))), args.trajectory is not None).values()]
     _check_writable("--out", outputs)
@@ -398,6 +410,13 @@ def _prepare(args):
     for line in model.prepare(settings, args.dir):
         print(line)
     return 0
+
+
+def _check_budget(args, scenes):
+    """SceneError unless the runs of `scenes` fit the budget the flags set (diskimpact.budget)."""
+    limits = budget.Limits(hours=args.max_hours, memory_gb=args.max_memory, dump_gb=args.max_dump)
+    budget.check_limits(limits)
+    budget.check_budget(scenes, limits, args.trajectory)
 
 
 def _refuse_existing(paths, force):

@@ -38,6 +38,18 @@ ROLES = ("lattice", "linearised", "continuum")
 
 
 @dataclass(frozen=True)
+class RunCost:
+    """What a step costs on one core: a run of S steps with W = Model.run_work(scene) units of
+    work a step takes about S (step_seconds + W work_seconds) seconds and memory_base + W
+    memory_per_work bytes (as benchmarks/run_cost.py measured them, results/bench/run_cost.json)."""
+
+    step_seconds: float = 0.0
+    work_seconds: float = 0.0
+    memory_base: float = 100e6
+    memory_per_work: float = 0.0
+
+
+@dataclass(frozen=True)
 class Knob:
     """One model-specific setting: name, default, unit, help; type int, float or str.
 
@@ -140,6 +152,29 @@ class Model:
         way = 2.0 * math.log(1.0 / scene.gap_tolerance) / (scene.wall_decay * v)
         contact = 0.5 * math.pi * self.disk_radius(scene.to_dict()) * math.sqrt(math.log(4.0 / v))
         return (way + contact) / scene.dt
+
+    # What a run costs (RunCost), for the command line's budget (diskimpact.budget). Default:
+    # nothing but 100 MB.
+    run_cost = None
+
+    def cost(self, scene):
+        """The RunCost of a run of `scene` (a model whose cost depends on a knob overrides this)."""
+        return self.run_cost or RunCost()
+
+    def run_work(self, scene):
+        """(count, unit) of the work of one time step of `scene`, from the scene alone (points
+        for a lattice, modes for a modal model). Default: (1, 'steps')."""
+        return 1, "steps"
+
+    def memory_bytes(self, scene):
+        """The memory of the model's own arrays in a run of `scene`: by default its cost's
+        memory_base + memory_per_work times run_work's count."""
+        cost = self.cost(scene)
+        return cost.memory_base + self.run_work(scene)[0] * cost.memory_per_work
+
+    def trajectory_sites(self, scene):
+        """Sites in each frame of a trajectory of `scene` (its dump's size). Default: run_work's count."""
+        return self.run_work(scene)[0]
 
     def param_units(self):
         """Units of the scene fields whose unit depends on the model, and of every knob."""

@@ -17,7 +17,7 @@ import numpy as np
 
 from .. import paths
 from ..errors import ContactNotOverError
-from ..models import Knob
+from ..models import Knob, RunCost
 from ..network.lattice import build_disk
 from ..network.network_model import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
 from ..network.start_gap import gap_for
@@ -46,6 +46,8 @@ class LatticeModel(SpringNetworkModel):
         LATTICE_ANGLE,
     )
     inputs = ("lammps_inputs/impact_A.lmp",)
+    # benchmarks/run_cost.py: R = 4 to 30 at T = 0 (LAMMPS, its wall table, the sampling in Python)
+    run_cost = RunCost(step_seconds=6.0e-6, work_seconds=8.0e-8, memory_base=68e6, memory_per_work=1400)
 
     def calibration_covers(self, name, calibrated, value):
         """A time step calibrated at radius R is taken to hold for larger disks (the bond and wall

@@ -9,7 +9,7 @@ from .. import units as units_
 from ..models import Knob, Model
 from ..record import Configuration, ImpactResult
 from ..trajectory import TrajectorySites
-from .lattice import plastic_measures, triangles
+from .lattice import lattice_indices, plastic_measures, triangles
 
 # The paper's lattice disk (Hayakawa & Kuninaka 2001), in lattice units.
 LATTICE_RADIUS = 20                 # d0; 1459 mass points
@@ -20,6 +20,11 @@ RADIUS = Knob("radius", LATTICE_RADIUS, "d0", "disk radius (20: 1459 points)", i
               maximum=400)
 LATTICE_ANGLE = Knob("lattice_angle", 0.0, "degrees", "lattice turned by this angle (0: a bond along the wall)",
                      minimum=-180, maximum=180)
+
+
+def site_count(radius):
+    """Sites of the lattice disk of `radius` (d0), counted without building its bonds."""
+    return len(lattice_indices(int(radius)))
 
 
 class SpringNetworkModel(Model):
@@ -53,6 +58,9 @@ class SpringNetworkModel(Model):
 
     def work(self, record):
         return record.settings["n_points"], "point-steps"
+
+    def run_work(self, scene):
+        return site_count(scene.radius), "points"
 
     def press(self, settings, loads):
         """The static contact law of the network (diskimpact.network.pressing) with this model's solver."""
