@@ -2,12 +2,19 @@
 
 import sys
 
+from ..errors import ValidityError
 from ..models import Knob, RunCost, SceneError
 from ..network.lattice import build_disk
 from ..network.network_model import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
 from ..trajectory import TrajectoryError
 
 FORMS = ("verlet", "modes")
+# Where a network of linearised springs stops meaning anything (LinearLatticeModel.check_validity):
+# a triangle turned inside out (its springs push along directions the sites have left; at R = 8
+# first at T = 0.5 T0, 12 of them, and at 0.99 c, 2), or a bond strained past this in the final
+# state (a spring through zero length or past twice its own; 1.37 at T = 0.5 T0). Every run of the
+# workflow stays inside: no inverted triangle in 379 paper runs, strains up to 0.74 (T = 0.05 T0).
+MAX_BOND_STRAIN = 1.0
 # benchmarks/run_cost.py, per form: verlet at R = 4 to 30; modes at R = 8 and 12, windows 6 and 800 d0
 COSTS = {"verlet": RunCost(step_seconds=1.1e-4, work_seconds=9.9e-9, memory_base=53e6, memory_per_work=2200),
          "modes": RunCost(step_seconds=0.0, work_seconds=1.7e-9, memory_base=64e6)}   # memory: memory_bytes
@@ -114,9 +121,25 @@ class LinearLatticeModel(SpringNetworkModel):
                     "start_height_of_centre": result["start_height"]} | extra
         impact = network_result(scene, disk, result, series, final, settings,
                                 {"wall_sites": "sites", "gap": "d0", "start_height_of_centre": "d0", "modes": "modes"})
+        check_validity(scene, impact.results)
         if trajectory is not None:
             impact.trajectory = lattice_trajectory(impact, result["frames"], trajectory.every)
         return impact
+
+
+def check_validity(scene, results):
+    """ValidityError if the run's final state (results: network_result's plastic measures) lies
+    where linearised springs mean nothing: model L refuses its COR there rather than flag it,
+    since no study of ours runs there and model A is the model for it."""
+    problems = []
+    if results["inverted_triangles"] > 0:
+        problems.append(f"{results['inverted_triangles']} triangles turned inside out")
+    if results["max_bond_strain"] > MAX_BOND_STRAIN:
+        problems.append(f"a bond strain of {results['max_bond_strain']:.3g} (beyond {MAX_BOND_STRAIN:g})")
+    if problems:
+        raise ValidityError(f"model L, v = {scene.impact_velocity!r} c, T = {scene.temperature!r} T0: "
+                            f"{' and '.join(problems)} at the end of the run: linearised springs mean nothing "
+                            "there (model A is the nonlinear network)")
 
 
 MODEL = LinearLatticeModel()

@@ -23,7 +23,7 @@ import sys
 import tempfile
 
 from . import budget, models, movie, paths
-from .errors import ContactNotOverError, InstabilityError, ModelError
+from .errors import ContactNotOverError, InstabilityError, ModelError, ValidityError
 from .job import MAX_SEEDS, job_scene, read_job
 from .runner import run_impact
 from .record import output_paths
@@ -249,7 +249,7 @@ def main(argv=None):
     except SceneError as error:
         print(f"diskimpact: error: {_one_line(error)}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except (InstabilityError, ContactNotOverError, ModelError) as error:
+    except (InstabilityError, ContactNotOverError, ModelError, ValidityError) as error:
         command = getattr(args, "command", None)
         said = "run failed, no COR reported" if command in ("impact", "sweep") else f"{command} failed, nothing written"
         print(f"diskimpact: {said}: {_one_line(error)}", file=sys.stderr)

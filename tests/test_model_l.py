@@ -193,3 +193,26 @@ def test_static_contact_of_model_a_runs_with_spaces_in_its_paths(tmp_path, monke
     assert main(["press", "--model", "A", "--radius", "6", "--loads", "1e-3", "1e-3", "1", "--out", str(out)]) == 0
     assert out.exists() and out.with_suffix(".json").exists()
     assert list(scratch.iterdir()) == []            # the scratch folder went with the run
+
+
+def test_model_l_reports_no_cor_where_its_linearised_springs_mean_nothing(tmp_path, capsys):
+    """T = 1 T0 turns triangles inside out: exit 1, one line, no record; the paper's T = 0.05 runs."""
+    hot = ["impact", "--model", "L", "--radius", "6", "--dt", "3.2e-3", "--velocity", "0.1",
+           "--out", str(tmp_path / "hot.json")]
+    assert main([*hot, "--temperature", "1"]) == 1
+    line, = capsys.readouterr().err.strip().splitlines()
+    assert "triangles turned inside out" in line and "no COR reported" in line, line
+    assert list(tmp_path.iterdir()) == []
+    assert main([*hot, "--temperature", "0.05"]) == 0
+
+
+def test_the_validity_check_names_each_problem():
+    from diskimpact.errors import ValidityError
+    from diskimpact.linear.linear_model import check_validity
+
+    scene = Scene(model="L", impact_velocity=0.1, radius=5)
+    check_validity(scene, {"inverted_triangles": 0, "max_bond_strain": 0.74})
+    with pytest.raises(ValidityError, match="a bond strain of 1.5"):
+        check_validity(scene, {"inverted_triangles": 0, "max_bond_strain": 1.5})
+    with pytest.raises(ValidityError, match="3 triangles turned inside out"):
+        check_validity(scene, {"inverted_triangles": 3, "max_bond_strain": 0.1})
