@@ -255,7 +255,9 @@ def main(argv=None):
         print(f"diskimpact: {said}: {_one_line(error)}", file=sys.stderr)
         return EXIT_RUN_FAILED
     except OSError as error:  # a disk that filled up or went away while the outputs were written
-        print(f"diskimpact: run failed, nothing written: {_one_line(error)}", file=sys.stderr)
+        command = getattr(args, "command", None)
+        print(f"diskimpact: {'run' if command in ('impact', 'sweep', None) else command} failed, nothing written: "
+              f"{_one_line(error)}", file=sys.stderr)
         return EXIT_RUN_FAILED
 
 
