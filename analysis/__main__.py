@@ -24,8 +24,7 @@ from pathlib import Path
 import sys
 
 from diskimpact.csv_files import read_csv, write_csv
-
-from .base import UnreadableRecord
+from diskimpact.record import RecordError
 
 # Each command imports what it needs when it runs: a workflow job pays for its own imports only
 # (matplotlib, scipy.integrate, MDAnalysis take seconds, paid by every one of the profile's jobs).
@@ -289,6 +288,8 @@ def check_outputs(args):
 
 
 def main(argv=None):
+    """Run one command: exit 0, or 2 with one line on stderr for bad input (arguments, outputs,
+    or an input file that is not what it should be: a record, a file beside it)."""
     args = build_parser().parse_args(argv)
     problem = check_outputs(args)
     if problem:
@@ -296,10 +297,14 @@ def main(argv=None):
         return 2
     try:
         args.func(args)
-    except UnreadableRecord as error:
-        print(f"diskimpact.analysis: error: {error}", file=sys.stderr)
-        return 1
+    except RecordError as error:
+        print(f"diskimpact.analysis: error: {_one_line(error)}", file=sys.stderr)
+        return 2
     return 0
+
+
+def _one_line(error):
+    return " ".join(str(error).split())
 
 
 if __name__ == "__main__":

@@ -9,7 +9,8 @@ from diskimpact.record import RecordError, load_record
 
 class UnreadableRecord(RecordError):
     """A record the analysis cannot use, the message naming the file; the command line
-    (`python -m diskimpact.analysis ...`) ends with it on one line and exit status 1."""
+    (`python -m diskimpact.analysis ...`) ends with it, as with any RecordError (a bad file beside
+    a record too: diskimpact.record.side_files), on one line and exit status 2 (bad input)."""
 
 
 def read_record(path):

@@ -4,6 +4,8 @@ from pathlib import Path
 
 import numpy as np
 
+from diskimpact.record.side_files import check_final_data, read_series
+
 from .base import read_record
 
 
@@ -12,17 +14,18 @@ def read_final_configuration(record_path):
 
     Final positions come from the LAMMPS data file written beside the record (MDAnalysis),
     initial positions, the network's triangles and the disk radius from its .npz; lengths in
-    the model's length unit, points in the order of their ids.
+    the model's length unit, points in the order of their ids. Both files are checked first
+    (diskimpact.record.side_files): a bad one raises SideFileError, naming it and the field.
     """
     import MDAnalysis as mda
 
     record_path = Path(record_path)
     record = read_record(record_path)
-    universe = mda.Universe(str(record_path.parent / record.outputs["final_data"]), format="DATA",
+    series = read_series(record_path, record)
+    universe = mda.Universe(str(check_final_data(record_path, record, series)), format="DATA",
                             atom_style="id resid type x y z")
     order = np.argsort(universe.atoms.ids)
     final = universe.atoms.positions[order, :2].astype(float)
-    series = np.load(record_path.parent / record.outputs["series"])
     return record, final, series["initial_positions"], series["triangles"], float(series["disk_radius"])
 
 

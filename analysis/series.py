@@ -3,17 +3,13 @@
 import numpy as np
 
 from diskimpact import models
+from diskimpact.record.side_files import read_series
 
 from . import theory
 from .base import RecordAnalysis
 
 COLUMNS = ("model", "curve", "label", "impact_velocity", "cor", "time", "compression", "indentation",
            "force", "hertz_force", "quasistatic_force", "quasistatic_damping")
-
-
-def series_path(record_path, record):
-    """The .npz time series written beside a record."""
-    return record_path.parent / record.outputs["series"]
 
 
 class ForceCompression(RecordAnalysis):
@@ -32,7 +28,7 @@ class ForceCompression(RecordAnalysis):
         self.results["rows"] = []
 
     def _single_record(self, record, path):
-        series = np.load(series_path(path, record))
+        series = read_series(path, record)
         time, compression, force = series["time"], series["compression"], series["force"]
         indentation = series["indentation"]
         touching = force >= 1e-3 * force.max()

@@ -29,7 +29,8 @@ import numpy as np
 
 from diskimpact import models
 from diskimpact.contact import CONTACT_FORCE_FRACTION
-from diskimpact.trajectory import WALL_FORCE_COLUMN, TrajectoryError, dump_beside
+from diskimpact.record.side_files import read_dump, read_series
+from diskimpact.trajectory import WALL_FORCE_COLUMN, dump_beside
 
 from .base import UnreadableRecord, read_record
 from diskimpact.strain import edge_strains, triangle_edges, triangle_strains
@@ -67,22 +68,17 @@ class RunTrajectory:
 
 
 def open_trajectory(record_path):
-    """RunTrajectory of the record at `record_path`; UnreadableRecord (one line, naming the file)
-    if it has no trajectory."""
+    """RunTrajectory of the record at `record_path`, its .npz and dump checked first
+    (diskimpact.record.side_files: the dump's frames and sites those the run wrote); a
+    RecordError in one line naming the file and the field if the record is bad, has no
+    trajectory, or a file beside it is bad."""
     record_path = Path(record_path)
     record = read_record(record_path)
-    try:
-        dump = dump_beside(record, record_path)
-    except TrajectoryError as error:
-        raise UnreadableRecord(str(error)) from None
-    arrays = np.load(record_path.with_name(record.outputs["series"]))
-    try:
-        reference, triangles, masses = (arrays[key] for key in
-                                        ("trajectory_reference", "trajectory_triangles", "trajectory_masses"))
-    except KeyError:
-        raise UnreadableRecord(f"{record_path}: its .npz has no trajectory sites") from None
+    arrays = read_series(record_path, record)
+    read_dump(record_path, record, arrays)
     radius = models.get(record.model).disk_radius(record.params)
-    return RunTrajectory(record, dump, reference, triangles, masses, radius)
+    return RunTrajectory(record, dump_beside(record, record_path), arrays["trajectory_reference"],
+                         arrays["trajectory_triangles"], arrays["trajectory_masses"], radius)
 
 
 class TrajectoryStrain(AnalysisBase):

@@ -1,9 +1,30 @@
 """Points and bonds as a LAMMPS data file (atom_style bond): the disk that model A's deck reads, and
-the final configuration beside every record (FILE.final.data, which MDAnalysis and OVITO read)."""
+the final configuration beside every record (FILE.final.data, which MDAnalysis and OVITO read);
+read_lammps_data reads one back, every line checked."""
 
+from dataclasses import dataclass
+import math
 from pathlib import Path
 
 import numpy as np
+
+HEADER_COUNTS = ("atoms", "bonds", "atom types", "bond types")
+BOX_AXES = ("xlo xhi", "ylo yhi", "zlo zhi")
+SECTION_COLUMNS = {"Masses": 2, "Atoms": 6, "Bonds": 4}  # atom_style bond: id molecule type x y z
+
+
+class DataFileError(ValueError):
+    """A LAMMPS data file that cannot be read as one; the message names the file and the line."""
+
+
+@dataclass
+class LammpsData:
+    """What a data file holds: positions (N, 2) x, y in the order of the atoms' ids, bonds (M, 2)
+    0-based point indices in the order of the bonds' ids, box ((xlo, xhi), (ylo, yhi), (zlo, zhi))."""
+
+    positions: np.ndarray
+    bonds: np.ndarray
+    box: tuple
 
 
 def write_configuration_data(path, configuration, title):
@@ -47,3 +68,128 @@ def write_lammps_data(path, positions, bonds, header, radius):
         lines += ["", "Bonds", ""]
         lines += [f"{n + 1} 1 {i + 1} {j + 1}" for n, (i, j) in enumerate(bonds)]
     Path(path).write_text("\n".join(lines) + "\n")
+
+
+def read_lammps_data(path):
+    """The LammpsData of a data file in write_lammps_data's layout (atom_style bond, one atom and
+    one bond type, image flags allowed); DataFileError in one line naming the file, the line and
+    what is wrong: not ASCII text, a header line or section it does not know, a count or a box
+    that is none, a section whose lines do not match its count, an atom outside the box, ids not
+    each of 1..N once, a bond to an atom that does not exist."""
+    path = Path(path)
+    try:
+        lines = path.read_text(encoding="ascii").splitlines()
+    except (OSError, UnicodeDecodeError) as error:
+        raise DataFileError(f"{path}: not a readable LAMMPS data file ({getattr(error, 'strerror', None) or error})") from None
+    try:
+        header, sections = _split(lines)
+        return _contents(header, sections)
+    except _DataProblem as problem:
+        raise DataFileError(f"{path}: {problem}") from None
+
+
+class _DataProblem(Exception):
+    """What is wrong where in a data file (read_lammps_data adds the file's name)."""
+
+
+def _split(lines):
+    """({keyword: (line number, words)} of the header, {section: [(line number, words)]})."""
+    header, sections, current = {}, {}, None
+    for number, text in enumerate(lines[1:], 2):  # the first line is the title
+        words = text.split("#", 1)[0].split()
+        if not words:
+            continue
+        if len(words) == 1 and words[0] in SECTION_COLUMNS:
+            if words[0] in sections:
+                raise _DataProblem(f"line {number}: a second {words[0]} section")
+            current = sections[words[0]] = []
+        elif current is not None:
+            current.append((number, words))
+        else:
+            keyword = _header_keyword(words)
+            if keyword is None:
+                raise _DataProblem(f"line {number}: {text.strip()[:40]!r} is no header line this reader knows")
+            if keyword in header:
+                raise _DataProblem(f"line {number}: a second '{keyword}' line")
+            header[keyword] = (number, words)
+    return header, sections
+
+
+def _header_keyword(words):
+    """The keyword of a header line ('atoms' of 'N atoms', 'xlo xhi' of 'LOW HIGH xlo xhi'), or None."""
+    counts = [keyword for keyword in HEADER_COUNTS if words[1:] == keyword.split()]
+    axes = [axis for axis in BOX_AXES if len(words) == 4 and words[2:] == axis.split()]
+    return (counts + axes + [None])[0]
+
+
+def _contents(header, sections):
+    """The LammpsData of a split file, its counts, box, ids and bonds checked."""
+    counts = {keyword: _integer(*header[keyword], 0) if keyword in header else 0 for keyword in HEADER_COUNTS}
+    missing = [keyword for keyword in ("atoms", *BOX_AXES) if keyword not in header]
+    if missing:
+        raise _DataProblem(f"the header lacks its '{missing[0]}' line")
+    box = tuple(_bounds(*header[axis]) for axis in BOX_AXES)
+    for name, count in (("Atoms", counts["atoms"]), ("Bonds", counts["bonds"]), ("Masses", counts["atom types"])):
+        found = sections.get(name, [])
+        if len(found) != count:
+            raise _DataProblem(f"{name}: {len(found)} lines, the header says {count}")
+        allowed = {SECTION_COLUMNS[name], SECTION_COLUMNS[name] + 3 * (name == "Atoms")}  # and image flags
+        for number, words in found:
+            if len(words) not in allowed:
+                raise _DataProblem(f"line {number}: {len(words)} fields, a line of {name} has {SECTION_COLUMNS[name]}")
+    atoms = _table(sections["Atoms"], (int, int, int, float, float, float))
+    bonds = _table(sections.get("Bonds", []), (int, int, int, int))
+    _check_ids(atoms, "Atoms", counts["atoms"])
+    _check_ids(bonds, "Bonds", counts["bonds"])
+    for name, rows, column, types in (("Atoms", atoms, 2, counts["atom types"]), ("Bonds", bonds, 1, counts["bond types"]),
+                                      ("Masses", _table(sections["Masses"], (int, float)), 0, counts["atom types"])):
+        if any(not 1 <= row[column] <= types for row in rows):
+            raise _DataProblem(f"{name}: a type that is not one of 1..{types}")
+    positions = np.array([row[3:5] for row in sorted(atoms)], dtype=float).reshape(-1, 2)
+    for (number, _), row in zip(sections["Atoms"], atoms):
+        outside = [axis for axis, value, (low, high) in zip("xyz", row[3:6], box) if not low <= value <= high]
+        if outside:
+            raise _DataProblem(f"line {number}: atom {row[0]} is outside the box in {outside[0]}")
+    pairs = np.array([row[2:4] for row in sorted(bonds)], dtype=np.int64).reshape(-1, 2)
+    if pairs.size and not (pairs.min() >= 1 and pairs.max() <= counts["atoms"]):
+        raise _DataProblem(f"Bonds: a bond joins an atom that is not one of 1..{counts['atoms']}")
+    return LammpsData(positions, pairs - 1, box)
+
+
+def _integer(number, words, low):
+    try:
+        value = int(words[0])
+    except ValueError:
+        value = None
+    if value is None or value < low:
+        raise _DataProblem(f"line {number}: {words[0][:20]!r} is not a count")
+    return value
+
+
+def _bounds(number, words):
+    try:
+        low, high = float(words[0]), float(words[1])
+    except ValueError:
+        low = high = math.nan
+    if not (math.isfinite(low) and math.isfinite(high) and low < high):
+        raise _DataProblem(f"line {number}: the box bounds must be two finite numbers low < high")
+    return low, high
+
+
+def _table(lines, kinds):
+    """The rows of a section's lines as tuples of `kinds` (extra fields, image flags, dropped)."""
+    rows = []
+    for number, words in lines:
+        try:
+            row = tuple(kind(word) for kind, word in zip(kinds, words))
+        except ValueError:
+            raise _DataProblem(f"line {number}: a field is not a number of its kind") from None
+        if not all(math.isfinite(value) for value in row):
+            raise _DataProblem(f"line {number}: a number is not finite")
+        rows.append(row)
+    return rows
+
+
+def _check_ids(rows, name, count):
+    if sorted(row[0] for row in rows) != list(range(1, count + 1)):
+        raise _DataProblem(f"{name}: the ids are not each of 1..{count} once")

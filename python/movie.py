@@ -31,7 +31,7 @@ import numpy as np
 from . import models
 from .strain import triangle_strains
 from .record import RecordError, load_record
-from .trajectory import dump_beside, read_frames
+from .record.side_files import read_dump, read_series
 
 SUFFIXES = (".gif", ".mp4")
 DEFAULT_FPS = 15
@@ -188,19 +188,19 @@ def chosen_frames(count, max_frames):
 
 
 def load_frames(record_path, max_frames):
-    """ImpactFrames of at most max_frames frames of the record at `record_path`."""
+    """ImpactFrames of at most max_frames frames of the record at `record_path`; MovieError (one
+    line naming the file and the field) if the record, its .npz or its dump will not do
+    (diskimpact.record.side_files checks each)."""
     try:
         record = load_record(record_path)
+        series = read_series(record_path, record)
+        steps, table = read_dump(record_path, record, series)
     except RecordError as error:
         raise MovieError(str(error)) from None
-    dump = dump_beside(record, record_path)
-    series = _series(record, record_path)
+    if len(series["trajectory_triangles"]) == 0:
+        raise MovieError(f"{record_path}: the trajectory has no triangles to draw")
     spec = models.get(record.model)
     radius = spec.disk_radius(record.params)
-    steps, table = read_frames(dump)
-    if table.shape[1] != len(series["trajectory_reference"]):
-        raise MovieError(f"{dump}: {table.shape[1]} sites, the record's trajectory_reference has "
-                         f"{len(series['trajectory_reference'])}: rerun its impact with --trajectory EVERY")
     keep = chosen_frames(len(steps), max_frames)
     return ImpactFrames(record=record, radius=radius, length_unit=spec.length_unit,
                         times=steps[keep] * record.params["dt"] / radius,
@@ -208,24 +208,6 @@ def load_frames(record_path, max_frames):
                         reference=series["trajectory_reference"] / radius,
                         triangles=series["trajectory_triangles"],
                         series_time=series["time"], series_force=series["force"])
-
-
-def _series(record, record_path):
-    """The record's .npz as {key: array}; MovieError if it lacks what a movie reads."""
-    path = Path(record_path).with_name(record.outputs.get("series", ""))
-    needed = ("time", "force", "trajectory_reference", "trajectory_triangles")
-    try:
-        with np.load(path) as arrays:
-            series = {key: arrays[key] for key in needed if key in arrays}
-    except (OSError, ValueError) as error:
-        raise MovieError(f"{path}: the record's series cannot be read ({error})") from None
-    missing = [key for key in needed if key not in series]
-    if missing:
-        raise MovieError(f"{path}: the record's series lacks {', '.join(missing)}: "
-                         "rerun its impact with --trajectory EVERY")
-    if len(series["trajectory_triangles"]) == 0:
-        raise MovieError(f"{path}: the trajectory has no triangles to draw")
-    return series
 
 
 CLIP_PERCENTILE = 99.9  # the colour scale ends here: a few crushed triangles would wash out the rest

@@ -19,6 +19,7 @@ TrajectorySites the model returns in its ImpactResult.
 """
 
 from dataclasses import dataclass
+import math
 from pathlib import Path
 
 import numpy as np
@@ -141,26 +142,108 @@ def box_around(positions, radius):
 
 
 def read_frames(path):
-    """(steps, table (frames, N, len(COLUMNS))) of a dump in COLUMNS' layout: a plain NumPy
-    reader for tests and the movie (the analysis reads dumps with MDAnalysis)."""
+    """(steps, table (frames, N, len(COLUMNS))) of a dump in COLUMNS' layout, every line checked
+    (a plain NumPy reader for tests and the movie; the analysis reads dumps with MDAnalysis).
+
+    TrajectoryError, in one line naming the file, the frame and what is wrong, for anything
+    else: a file that cannot be read as text, a frame cut short, a header out of place, a count
+    or a number that is none, a non-finite number, ids not 1..N in order, frames of different
+    sizes or with steps that do not increase.
+    """
     steps, tables = [], []
-    with Path(path).open() as handle:
-        while True:
-            line = handle.readline()
-            if not line:
-                break
-            if not line.startswith("ITEM: TIMESTEP"):
-                raise TrajectoryError(f"{path}: expected 'ITEM: TIMESTEP', got {line.strip()!r}")
-            steps.append(int(handle.readline()))
-            handle.readline()
-            n = int(handle.readline())
-            for _ in range(4):
-                handle.readline()
-            columns = handle.readline().split()[2:]
-            if tuple(columns) != COLUMNS:
-                raise TrajectoryError(f"{path}: columns {' '.join(columns)}, expected {' '.join(COLUMNS)}")
-            rows = [handle.readline() for _ in range(n)]
-            tables.append(np.array(" ".join(rows).split(), dtype=float).reshape(n, len(COLUMNS)))
+    try:
+        with Path(path).open(encoding="ascii") as handle:  # LAMMPS' text dump, ours too
+            while True:
+                line = handle.readline()
+                if not line:
+                    break
+                step, table = _frame(handle, line, len(steps))
+                if tables and table.shape != tables[0].shape:
+                    raise _DumpProblem(f"frame {len(steps)}: {len(table)} sites, frame 0 has {len(tables[0])}")
+                if steps and step <= steps[-1]:
+                    raise _DumpProblem(f"frame {len(steps)}: step {step} after step {steps[-1]}")
+                steps.append(step)
+                tables.append(table)
+    except (OSError, UnicodeDecodeError) as error:
+        raise TrajectoryError(f"{path}: not a readable dump ({getattr(error, 'strerror', None) or error})") from None
+    except _DumpProblem as problem:
+        raise TrajectoryError(f"{path}: {problem}") from None
     if not tables:
         raise TrajectoryError(f"{path}: no frames")
     return np.array(steps), np.stack(tables)
+
+
+class _DumpProblem(Exception):
+    """What is wrong where in a dump (read_frames adds the file's name)."""
+
+
+def _frame(handle, first, number):
+    """(step, table (N, len(COLUMNS))) of the frame whose first line is `first`; _DumpProblem
+    naming the frame (its index `number`) and the line unless it is in COLUMNS' layout."""
+    where = f"frame {number}"
+
+    def line(what):
+        text = handle.readline()
+        if not text:
+            raise _DumpProblem(f"{where}: cut short before {what}")
+        return text.strip()
+
+    def expect(text, header, whole=True):
+        if not (text == header if whole else text.startswith(header + " ")):
+            raise _DumpProblem(f"{where}: expected '{header}', got {text[:40]!r}")
+
+    expect(first.strip(), "ITEM: TIMESTEP")
+    step = _count(line("its step"), f"{where}: the step", 0)
+    expect(line("its number of atoms"), "ITEM: NUMBER OF ATOMS")
+    n = _count(line("its number of atoms"), f"{where}: the number of atoms", 1)
+    expect(line("its box"), "ITEM: BOX BOUNDS", whole=False)
+    for axis in "xyz":
+        _bounds(line(f"its {axis} bounds"), f"{where}: the box's {axis} bounds")
+    header = line("its columns")
+    expect(header, "ITEM: ATOMS", whole=False)
+    if tuple(header.split()[2:]) != COLUMNS:
+        raise _DumpProblem(f"{where}: columns {header[12:60]!r}, expected {' '.join(COLUMNS)}")
+    rows = [line(f"site {k + 1} of {n}").split() for k in range(n)]
+    if any(len(row) != len(COLUMNS) for row in rows):
+        k = next(k for k, row in enumerate(rows) if len(row) != len(COLUMNS))
+        raise _DumpProblem(f"{where}: site line {k + 1} has {len(rows[k])} numbers, not {len(COLUMNS)}")
+    try:
+        table = np.array(rows, dtype=float)
+    except ValueError:
+        k = next(k for k, row in enumerate(rows) if not all(_is_number(word) for word in row))
+        raise _DumpProblem(f"{where}: site line {k + 1} holds something that is not a number") from None
+    if not np.all(np.isfinite(table)):
+        raise _DumpProblem(f"{where}: a site's {COLUMNS[int(np.argwhere(~np.isfinite(table))[0][1])]} is not finite")
+    if not np.array_equal(table[:, 0], np.arange(1, n + 1)):
+        raise _DumpProblem(f"{where}: the ids are not 1..{n} in order")
+    return step, table
+
+
+def _count(text, what, low):
+    """The integer `text` (>= low); _DumpProblem saying `what` it should be otherwise."""
+    try:
+        value = int(text)
+    except ValueError:
+        value = None
+    if value is None or value < low:
+        raise _DumpProblem(f"{what} must be an integer >= {low}, got {text[:40]!r}")
+    return value
+
+
+def _is_number(word):
+    try:
+        float(word)
+    except ValueError:
+        return False
+    return True
+
+
+def _bounds(text, what):
+    """(low, high) of a box line 'low high'; _DumpProblem saying `what` they should be otherwise."""
+    try:
+        low, high = (float(word) for word in text.split())
+    except ValueError:
+        low = high = math.nan
+    if not (math.isfinite(low) and math.isfinite(high) and low < high):
+        raise _DumpProblem(f"{what} must be two finite numbers low < high, got {text[:40]!r}")
+    return low, high

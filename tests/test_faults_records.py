@@ -143,7 +143,7 @@ def test_analysis_refuses_a_bad_record_with_one_line_naming_it(good_data, tmp_pa
                     ["figure6", str(bad), str(tmp_path / "f6.png")]):
         run = subprocess.run([sys.executable, "-m", "diskimpact.analysis", *command],
                              capture_output=True, text=True)
-        assert run.returncode == 1
+        assert run.returncode == 2
         lines = run.stderr.strip().splitlines()
         assert len(lines) == 1 and str(bad) in lines[0] and "coefficient of restitution" in lines[0], run.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["edited.json"]

@@ -150,7 +150,7 @@ def test_strain_table_refuses_a_record_without_trajectory(tmp_path):
     done = subprocess.run([sys.executable, "-m", "diskimpact.analysis", "trajectory", str(out),
                            str(tmp_path / "t.csv"), str(tmp_path / "t.json")], capture_output=True, text=True,
                           timeout=120)
-    assert done.returncode == 1 and "--trajectory EVERY" in done.stderr
+    assert done.returncode == 2 and "--trajectory EVERY" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
 
 

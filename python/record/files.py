@@ -12,6 +12,7 @@ import tempfile
 import numpy as np
 
 from ..lammps_data import write_configuration_data
+from .side_files import DIGEST_KEY, file_sha256
 from .types import SERIES_KEYS, ImpactRecord, RecordError
 from .validation import cut, record_problems
 
@@ -54,8 +55,11 @@ def write_outputs(record, result, record_path, trajectory=None):
     if trajectory is not None:
         staged["trajectory"] = Path(trajectory)
     try:
+        arrays = series_arrays(result)
+        if trajectory is not None:  # the .npz vouches for the dump, as the record for the .npz
+            arrays[DIGEST_KEY] = np.str_(file_sha256(staged["trajectory"]))
         with staged["series"].open("wb") as handle:
-            np.savez_compressed(handle, **series_arrays(result))
+            np.savez_compressed(handle, **arrays)
         write_configuration_data(staged["final_data"], result.configuration, record.model_label)
         staged["record"].write_text(record.to_json() + "\n")
         for role in [*(r for r in staged if r != "record"), "record"]:  # the record last: it vouches for the others
