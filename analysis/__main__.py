@@ -23,6 +23,7 @@ import json
 from pathlib import Path
 import sys
 
+from diskimpact.calibration import CalibrationTableError
 from diskimpact.csv_files import read_csv, write_csv
 from diskimpact.record import RecordError
 
@@ -289,7 +290,8 @@ def check_outputs(args):
 
 def main(argv=None):
     """Run one command: exit 0, or 2 with one line on stderr for bad input (arguments, outputs,
-    or an input file that is not what it should be: a record, a file beside it)."""
+    or an input file that is not what it should be: a record, a file beside it, a calibration
+    table)."""
     args = build_parser().parse_args(argv)
     problem = check_outputs(args)
     if problem:
@@ -297,7 +299,7 @@ def main(argv=None):
         return 2
     try:
         args.func(args)
-    except RecordError as error:
+    except (RecordError, CalibrationTableError) as error:
         print(f"diskimpact.analysis: error: {_one_line(error)}", file=sys.stderr)
         return 2
     return 0

@@ -27,6 +27,8 @@ of sample means (paired by seed) with their standard error. Only tunable ladders
 import argparse
 import csv
 from dataclasses import dataclass
+import hashlib
+import io
 import json
 import math
 from pathlib import Path
@@ -260,26 +262,104 @@ def _cell(value):
     return value
 
 
-def read_table(path):
-    """Rows of a calibration CSV with numbers as numbers (missing: None)."""
-    numeric = {"value", "temperature", "impact_velocity", "samples", "finished", "cor", "cor_reference",
-               "cor_error", "cor_error_se", "cor_std", "contact_time_error", "max_force_error",
-               "energy_excursion", "wall_seconds", "work", "steps"}
-    rows = []
-    with Path(path).open(newline="") as handle:
-        for raw in csv.DictReader(handle):
-            row = {}
-            for key, text in raw.items():
-                if key in numeric:
-                    row[key] = None if text == "" else _number(text)
-                elif key == "tunable":
-                    row[key] = text == "True"
-                elif key in ("settings", "reference", "base_scene"):
-                    row[key] = json.loads(text)
-                else:
-                    row[key] = text
-            rows.append(row)
+class CalibrationTableError(ValueError):
+    """A calibration table that cannot be used; the message names the file, the line and the column."""
+
+
+# What read_table asks of each column: numbers (finite; None where empty, unless required),
+# lower bounds, the texts a column may hold, the columns holding a JSON object.
+NUMBER_COLUMNS = ("value", "temperature", "impact_velocity", "samples", "finished", "cor", "cor_reference",
+                  "cor_error", "cor_error_se", "cor_std", "contact_time_error", "max_force_error",
+                  "energy_excursion", "wall_seconds", "work", "steps")
+REQUIRED_COLUMNS = ("base", "model", "ladder", "knob", "value", "settings", "tunable", "temperature",
+                    "impact_velocity", "samples", "finished", "status", "reference", "base_scene")
+LOWER_BOUNDS = {"temperature": 0, "samples": 1, "finished": 0, "cor_error": 0, "cor_error_se": 0, "cor_std": 0,
+                "contact_time_error": 0, "max_force_error": 0, "energy_excursion": 0, "wall_seconds": 0,
+                "work": 0, "steps": 0}
+POSITIVE_COLUMNS = ("impact_velocity",)
+INTEGER_COLUMNS = ("samples", "finished")
+JSON_COLUMNS = ("settings", "reference", "base_scene")
+STATUSES = ("ok", "unstable", "not_over", "reference_failed")
+TUNABLE = {"True": True, "False": False}
+
+
+def read_table(path, sha256=None):
+    """Rows of a calibration CSV with numbers as numbers (missing: None), every cell checked
+    (read_table_and_sha256); with sha256 (the digest a record names, calibration_sha256), also
+    CalibrationTableError unless the file is that table."""
+    rows, digest = read_table_and_sha256(path)
+    if sha256 is not None and digest != sha256:
+        raise CalibrationTableError(f"{path}: sha256 {digest[:12]}..., the record names {str(sha256)[:12]}...: "
+                                    "not the table its settings were chosen from")
     return rows
+
+
+def read_table_and_sha256(path):
+    """(rows, the file's sha256 in hex) of a calibration CSV; CalibrationTableError, one line naming
+    the file, the line and the column, unless it is one: UTF-8 text, every column of COLUMNS, a
+    cell per column in each row, numbers finite and within LOWER_BOUNDS (integers where counted),
+    tunable True or False, a known status, settings, reference and base_scene JSON objects, the
+    ladder's value its settings' own, and at least one row."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+        text = data.decode("utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise CalibrationTableError(f"{path}: not a readable calibration table "
+                                    f"({getattr(error, 'strerror', None) or error})") from None
+    reader = csv.DictReader(io.StringIO(text, newline=""))
+    try:
+        missing = [column for column in COLUMNS if column not in (reader.fieldnames or ())]
+        if missing:
+            raise CalibrationTableError(f"{path}: line 1: no column {missing[0]}"
+                                        + (f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""))
+        rows = [_checked_row(path, reader.line_num, raw) for raw in reader]
+    except csv.Error as error:
+        raise CalibrationTableError(f"{path}: line {reader.line_num}: not CSV ({error})") from None
+    if not rows:
+        raise CalibrationTableError(f"{path}: no rows")
+    return rows, hashlib.sha256(data).hexdigest()
+
+
+def _checked_row(path, line, raw):
+    """The row `raw` of the table with its cells as values; CalibrationTableError naming the cell."""
+    def bad(column, what):
+        return CalibrationTableError(f"{path}: line {line}, {column}: {what}")
+
+    if None in raw or None in raw.values():
+        raise bad("cells", "not one cell per column")
+    row = {}
+    for key, text in raw.items():
+        if key in NUMBER_COLUMNS:
+            row[key] = None if text == "" else _number(text)
+        elif key == "tunable":
+            row[key] = TUNABLE.get(text)
+        elif key in JSON_COLUMNS:
+            row[key] = _json_object(text)
+            if row[key] is None:
+                raise bad(key, f"{text[:30]!r} is not a JSON object of numbers, texts, true/false and null")
+        else:
+            row[key] = text
+    for column in REQUIRED_COLUMNS:
+        if row[column] is None or row[column] == "":
+            raise bad(column, f"{raw[column][:20]!r} where a value is needed")
+    for column in NUMBER_COLUMNS:
+        value = row[column]
+        if column != "value" and value is not None and not _is_real(value):
+            raise bad(column, f"{raw[column][:20]!r} is not a finite number")
+        if column in INTEGER_COLUMNS and not isinstance(value, int):
+            raise bad(column, f"{raw[column][:20]!r} is not a whole number")
+        if column in LOWER_BOUNDS and value is not None and value < LOWER_BOUNDS[column]:
+            raise bad(column, f"{value!r} is below {LOWER_BOUNDS[column]:g}")
+        if column in POSITIVE_COLUMNS and not value > 0:
+            raise bad(column, f"{value!r} is not above 0")
+    if row["finished"] > row["samples"]:
+        raise bad("finished", f"{row['finished']} of {row['samples']} samples")
+    if row["status"] not in STATUSES:
+        raise bad("status", f"{raw['status'][:20]!r} is none of {', '.join(STATUSES)}")
+    if row["settings"].get(row["knob"]) != row["value"]:
+        raise bad("value", f"{raw['value'][:20]!r} is not the {row['knob'][:20]} of its settings")
+    return row
 
 
 def _number(text):
@@ -289,6 +369,22 @@ def _number(text):
         except ValueError:
             pass
     return text
+
+
+def _is_real(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _json_object(text):
+    """The JSON object (of finite numbers, texts, true/false and null) in `text`, or None."""
+    try:
+        value = json.loads(text, parse_constant=lambda name: math.nan)
+    except (ValueError, RecursionError):
+        return None
+    if not isinstance(value, dict) or not all(item is None or isinstance(item, (str, bool)) or _is_real(item)
+                                              for item in value.values()):
+        return None
+    return value
 
 
 def main(argv=None):

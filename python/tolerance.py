@@ -34,14 +34,13 @@ a random 5 % of the paper profile at the paper's settings and checks the promise
 
 from dataclasses import dataclass, field
 import functools
-import hashlib
 import math
 from pathlib import Path
 import sys
 from typing import NamedTuple
 
 from . import paths
-from .calibration import ERROR_COLUMNS, read_table
+from .calibration import ERROR_COLUMNS, CalibrationTableError, read_table, read_table_and_sha256
 from .models import SceneError, is_number
 
 DEFAULT_TABLE = paths.default_calibration_table()
@@ -103,11 +102,16 @@ class Choice:
 
 @functools.cache
 def _table(path):
+    """(rows, sha256) of the calibration table at `path`, every cell checked; SceneError (one line
+    naming the file, and the line and column where it is bad) if it is missing or bad."""
     path = Path(path)
     if not path.exists():
         raise SceneError(f"--tolerance needs the calibration table {path}; build it with "
                          "`snakemake -j2 calibrate` (or pass --calibration FILE)")
-    return read_table(path), hashlib.sha256(path.read_bytes()).hexdigest()
+    try:
+        return read_table_and_sha256(path)
+    except CalibrationTableError as error:
+        raise SceneError(f"--tolerance: {error}; rebuild it with `snakemake -j2 calibrate`") from None
 
 
 def _bracket(values, x):

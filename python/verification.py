@@ -28,7 +28,7 @@ from . import models
 from .csv_files import write_csv
 from .runner import run_impact
 from .record import load_record
-from .scene import Scene
+from .scene import Scene, SceneError
 
 COLUMNS = ("study", "temperature", "records", "checked", "measure", "tolerance", "largest_difference",
            "worst_record", "mean_difference", "standard_error", "largest_paper_error", "bound",
@@ -61,15 +61,18 @@ def paper_error(record):
     """The calibrated error of the paper's settings where `record` was calibrated (0 if the
     table has no row for them): the paper's settings are not the truth either (model B's
     paper step is 3.5e-4 off its converged COR at 0.3c), so a tuned run may differ from them
-    by its tolerance plus this."""
+    by its tolerance plus this. No credit (0) either where the table the record names is gone,
+    bad, or not the one it names (its sha256, calibration_sha256, differs: recalibrated since)."""
     from . import tolerance
 
     choice = record.tolerance
     if not choice.get("base"):
         return 0.0
     try:
-        rows, _ = tolerance._table(choice["calibration_table"])
-    except Exception:  # noqa: BLE001 - a moved table: no credit for the paper's error
+        rows, digest = tolerance._table(choice["calibration_table"])
+    except SceneError:
+        return 0.0
+    if digest != choice.get("calibration_sha256"):
         return 0.0
     spec = models.get(record.model)
     column = tolerance.ERROR_COLUMNS[choice["measure"]]
