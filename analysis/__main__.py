@@ -16,6 +16,12 @@
     calibration TABLE.csv OUTDIR            figures 8 and 9 (PNG and PDF), stability.csv, speedup.csv
     trajectory RECORD.json OUT.csv OUT.json per frame of its dump: triangle strains, kinetic energy
                                             by ring, contact width; OUT.json: the run's extremes
+
+Exit status 2, one line on stderr and nothing written, for bad input: two outputs on one path,
+an output that is an input or cannot be written (a folder in its way, a folder that is a file,
+one it cannot write in; a missing folder is made), an input that is not a file, a bad record, a
+bad file beside one or a bad calibration table. Exit 1, one line, if a write fails (a full disk):
+each output is written whole or not at all (diskimpact.output_files).
 """
 
 import argparse
@@ -25,6 +31,7 @@ import sys
 
 from diskimpact.calibration import CalibrationTableError
 from diskimpact.csv_files import read_csv, write_csv
+from diskimpact.output_files import staged, unwritable
 from diskimpact.record import RecordError
 
 # Each command imports what it needs when it runs: a workflow job pays for its own imports only
@@ -66,7 +73,7 @@ def _summary(args):
         "figure3": summary.contact_time_summary(read_csv(args.contact)),
         "a_vs_b": summary.a_vs_b_summary(read_csv(args.avb)),
     }
-    Path(args.out).write_text(json.dumps(_finite_or_null(result), indent=2) + "\n")
+    _write_json(args.out, result)
 
 
 def _figure1(args):
@@ -87,7 +94,7 @@ def _static_contact(args):
 
     rows = [row for path in args.runs for row in read_csv(path)]
     write_csv(args.out, rows)
-    Path(args.summary).write_text(json.dumps(_finite_or_null(static_summary.static_summary(rows)), indent=2) + "\n")
+    _write_json(args.summary, static_summary.static_summary(rows))
 
 
 def _figure3(args):
@@ -124,7 +131,13 @@ def _critical(args):
         **{f"plastic_fraction_{role[m]}": temperature.plastic_onset(rows, m) for m in names
            if temperature.plastic_onset(rows, m) is not None},
     }
-    Path(args.summary).write_text(json.dumps(_finite_or_null(result), indent=2) + "\n")
+    _write_json(args.summary, result)
+
+
+def _write_json(path, value):
+    """`value` as indented JSON at `path`, a non-finite number as null, whole or not at all."""
+    with staged(path) as temporary:
+        temporary.write_text(json.dumps(_finite_or_null(value), indent=2) + "\n")
 
 
 def _finite_or_null(value):
@@ -191,7 +204,7 @@ def _trajectory(args):
 
     rows, summary_ = trajectory_table(args.record)
     write_csv(args.out, rows, COLUMNS)
-    Path(args.summary).write_text(json.dumps(_finite_or_null(summary_), indent=2) + "\n")
+    _write_json(args.summary, summary_)
 
 
 def build_parser():
@@ -274,8 +287,10 @@ def outputs_and_inputs(args):
 
 
 def check_outputs(args):
-    """The one-line reason the command cannot write what it is asked to, or None: two outputs on
-    one path, or an output that is one of its inputs (either would lose data)."""
+    """The one-line reason the command cannot do what it is asked to, or None, before anything is
+    read or written: two outputs on one path, an output that is one of its inputs (either would
+    lose data), an input that is not a file, an output that cannot be written
+    (diskimpact.output_files.unwritable; a folder that does not exist yet is made)."""
     outputs, inputs = outputs_and_inputs(args)
     seen = {}
     for path in outputs:
@@ -285,13 +300,23 @@ def check_outputs(args):
         seen[key] = path
     read = {Path(path).resolve(): path for path in inputs}
     clash = next((path for path in outputs if Path(path).resolve() in read), None)
-    return None if clash is None else f"the output {clash} is one of the inputs: it would be overwritten"
+    if clash is not None:
+        return f"the output {clash} is one of the inputs: it would be overwritten"
+    for path in inputs:
+        if not Path(path).is_file():
+            return f"the input {path} " + ("is a folder, not a file" if Path(path).is_dir() else "does not exist")
+    for path in outputs:
+        reason = unwritable(path)
+        if reason:
+            return f"the output {path}: {reason}"
+    return None
 
 
 def main(argv=None):
-    """Run one command: exit 0, or 2 with one line on stderr for bad input (arguments, outputs,
-    or an input file that is not what it should be: a record, a file beside it, a calibration
-    table)."""
+    """Run one command: exit 0; 2, one line on stderr, for bad input (arguments, outputs, or an
+    input file that is not what it should be: a record, a file beside it, a calibration table),
+    nothing written; 1, one line, if writing an output failed (a full disk), the outputs
+    there were before kept."""
     args = build_parser().parse_args(argv)
     problem = check_outputs(args)
     if problem:
@@ -302,6 +327,9 @@ def main(argv=None):
     except (RecordError, CalibrationTableError) as error:
         print(f"diskimpact.analysis: error: {_one_line(error)}", file=sys.stderr)
         return 2
+    except OSError as error:
+        print(f"diskimpact.analysis: write failed: {_one_line(error)}", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -11,6 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from diskimpact import models  # noqa: E402
+from diskimpact.output_files import staged  # noqa: E402
 
 from . import theory  # noqa: E402
 from .summary import is_plastic, role_of, variant_radius  # noqa: E402
@@ -36,10 +37,12 @@ def save(fig, png_path, rows=None):
     if rows:
         fig.text(0.5, -0.02, settings_note(rows), ha="center", va="top", fontsize=7, color="0.3", wrap=True)
     png_path = Path(png_path)
-    png_path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(png_path, bbox_inches="tight")
-    fig.savefig(png_path.with_suffix(".pdf"), bbox_inches="tight")
-    plt.close(fig)
+    try:
+        for path in (png_path, png_path.with_suffix(".pdf")):
+            with staged(path) as temporary:  # whole or not at all: a failed write keeps the figure there was
+                fig.savefig(temporary, bbox_inches="tight")
+    finally:
+        plt.close(fig)
 
 
 def figure_cor_vs_velocity(rows, png_path):

@@ -3,13 +3,13 @@
 import csv
 from pathlib import Path
 
+from .output_files import staged
+
 
 def write_csv(path, rows, columns=None):
-    """Write dict rows to `path` (parents created)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    """Write dict rows to `path` (parents created), whole or not at all (diskimpact.output_files.staged)."""
     columns = columns or (list(rows[0]) if rows else [])
-    with path.open("w", newline="") as handle:
+    with staged(path) as temporary, temporary.open("w", newline="") as handle:
         writer = csv.DictWriter(handle, fieldnames=columns, restval="")
         writer.writeheader()
         writer.writerows(rows)

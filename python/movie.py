@@ -21,14 +21,13 @@ PillowWriter, an MP4 through FFMpegWriter where ffmpeg is on PATH.
 """
 
 from dataclasses import dataclass
-import os
 from pathlib import Path
-import tempfile
 import time
 
 import numpy as np
 
 from . import models
+from .output_files import staged
 from .strain import triangle_strains
 from .record import RecordError, load_record
 from .record.side_files import read_dump, read_series
@@ -295,7 +294,8 @@ def _force_inset(axes, frames):
 def render(record_path, out, color="strain", fps=DEFAULT_FPS, max_frames=DEFAULT_MAX_FRAMES, dpi=DEFAULT_DPI):
     """Write a movie of the record at `record_path` to `out` (.gif, or .mp4 with ffmpeg);
     returns a MovieSummary. MovieError (one line) before anything is drawn if the options,
-    the suffix or the record's trajectory will not do; `out` appears only when complete."""
+    the suffix or the record's trajectory will not do; `out` appears only when complete
+    (diskimpact.output_files.staged: a failed write, an OSError naming `out`, keeps what was there)."""
     check_options(color, fps, max_frames, dpi)
     out = Path(out)
     writer = movie_writer(out, fps)
@@ -304,16 +304,9 @@ def render(record_path, out, color="strain", fps=DEFAULT_FPS, max_frames=DEFAULT
     colouring = COLOURINGS[color]
     values = colouring.measure(frames)
     figure, update = draw_scene(frames, values, colouring, colour_limits(values, colouring), dpi)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    handle, staged = tempfile.mkstemp(dir=out.parent, prefix=f".{out.stem}.", suffix=out.suffix)
-    os.close(handle)
-    try:
-        with writer.saving(figure, staged, dpi):
-            for k in range(len(frames.times)):
-                update(k)
-                writer.grab_frame()
-        os.replace(staged, out)
-    finally:
-        Path(staged).unlink(missing_ok=True)
+    with staged(out) as temporary, writer.saving(figure, temporary, dpi):
+        for k in range(len(frames.times)):
+            update(k)
+            writer.grab_frame()
     return MovieSummary(path=out, frames=len(frames.times), seconds=time.perf_counter() - start,
                         bytes=out.stat().st_size)
