@@ -21,17 +21,16 @@ PillowWriter, an MP4 through FFMpegWriter where ffmpeg is on PATH.
 """
 
 from dataclasses import dataclass
-import os
 from pathlib import Path
-import tempfile
 import time
 
 import numpy as np
 
 from . import models
+from .output_files import staged
 from .strain import triangle_strains
 from .record import RecordError, load_record
-from .trajectory import dump_beside, read_frames
+from .record.side_files import read_dump, read_series
 
 SUFFIXES = (".gif", ".mp4")
 DEFAULT_FPS = 15
@@ -188,19 +187,19 @@ def chosen_frames(count, max_frames):
 
 
 def load_frames(record_path, max_frames):
-    """ImpactFrames of at most max_frames frames of the record at `record_path`."""
+    """ImpactFrames of at most max_frames frames of the record at `record_path`; MovieError (one
+    line naming the file and the field) if the record, its .npz or its dump will not do
+    (diskimpact.record.side_files checks each)."""
     try:
         record = load_record(record_path)
+        series = read_series(record_path, record)
+        steps, table = read_dump(record_path, record, series)
     except RecordError as error:
         raise MovieError(str(error)) from None
-    dump = dump_beside(record, record_path)
-    series = _series(record, record_path)
+    if len(series["trajectory_triangles"]) == 0:
+        raise MovieError(f"{record_path}: the trajectory has no triangles to draw")
     spec = models.get(record.model)
     radius = spec.disk_radius(record.params)
-    steps, table = read_frames(dump)
-    if table.shape[1] != len(series["trajectory_reference"]):
-        raise MovieError(f"{dump}: {table.shape[1]} sites, the record's trajectory_reference has "
-                         f"{len(series['trajectory_reference'])}: rerun its impact with --trajectory EVERY")
     keep = chosen_frames(len(steps), max_frames)
     return ImpactFrames(record=record, radius=radius, length_unit=spec.length_unit,
                         times=steps[keep] * record.params["dt"] / radius,
@@ -208,24 +207,6 @@ def load_frames(record_path, max_frames):
                         reference=series["trajectory_reference"] / radius,
                         triangles=series["trajectory_triangles"],
                         series_time=series["time"], series_force=series["force"])
-
-
-def _series(record, record_path):
-    """The record's .npz as {key: array}; MovieError if it lacks what a movie reads."""
-    path = Path(record_path).with_name(record.outputs.get("series", ""))
-    needed = ("time", "force", "trajectory_reference", "trajectory_triangles")
-    try:
-        with np.load(path) as arrays:
-            series = {key: arrays[key] for key in needed if key in arrays}
-    except (OSError, ValueError) as error:
-        raise MovieError(f"{path}: the record's series cannot be read ({error})") from None
-    missing = [key for key in needed if key not in series]
-    if missing:
-        raise MovieError(f"{path}: the record's series lacks {', '.join(missing)}: "
-                         "rerun its impact with --trajectory EVERY")
-    if len(series["trajectory_triangles"]) == 0:
-        raise MovieError(f"{path}: the trajectory has no triangles to draw")
-    return series
 
 
 CLIP_PERCENTILE = 99.9  # the colour scale ends here: a few crushed triangles would wash out the rest
@@ -313,7 +294,8 @@ def _force_inset(axes, frames):
 def render(record_path, out, color="strain", fps=DEFAULT_FPS, max_frames=DEFAULT_MAX_FRAMES, dpi=DEFAULT_DPI):
     """Write a movie of the record at `record_path` to `out` (.gif, or .mp4 with ffmpeg);
     returns a MovieSummary. MovieError (one line) before anything is drawn if the options,
-    the suffix or the record's trajectory will not do; `out` appears only when complete."""
+    the suffix or the record's trajectory will not do; `out` appears only when complete
+    (diskimpact.output_files.staged: a failed write, an OSError naming `out`, keeps what was there)."""
     check_options(color, fps, max_frames, dpi)
     out = Path(out)
     writer = movie_writer(out, fps)
@@ -322,16 +304,9 @@ def render(record_path, out, color="strain", fps=DEFAULT_FPS, max_frames=DEFAULT
     colouring = COLOURINGS[color]
     values = colouring.measure(frames)
     figure, update = draw_scene(frames, values, colouring, colour_limits(values, colouring), dpi)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    handle, staged = tempfile.mkstemp(dir=out.parent, prefix=f".{out.stem}.", suffix=out.suffix)
-    os.close(handle)
-    try:
-        with writer.saving(figure, staged, dpi):
-            for k in range(len(frames.times)):
-                update(k)
-                writer.grab_frame()
-        os.replace(staged, out)
-    finally:
-        Path(staged).unlink(missing_ok=True)
+    with staged(out) as temporary, writer.saving(figure, temporary, dpi):
+        for k in range(len(frames.times)):
+            update(k)
+            writer.grab_frame()
     return MovieSummary(path=out, frames=len(frames.times), seconds=time.perf_counter() - start,
                         bytes=out.stat().st_size)
