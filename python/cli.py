@@ -20,11 +20,11 @@ import json
 import math
 from pathlib import Path
 import sys
-import tempfile
 
 from . import budget, models, movie, paths
 from .errors import ContactNotOverError, InstabilityError, ModelError, ValidityError
 from .job import MAX_SEEDS, job_scene, read_job
+from .output_files import unwritable
 from .runner import run_impact
 from .record import output_paths
 from .scene import MAX_TEMPERATURE, MIN_VELOCITY, SHARED_FIELDS, Scene, SceneError, check_step_budget
@@ -431,30 +431,13 @@ def _refuse_existing(paths, force):
 
 
 def _check_writable(option, paths):
-    """Raise SceneError (naming the path) unless each of `paths` can be written: not a folder,
-    and a file can be made in its folder or, where that does not exist yet, in the nearest
-    folder above it that does (which the run will create the rest in). Creates nothing that
-    stays: a run that cannot write its outputs fails before it starts, not after it ran."""
-    checked = set()
+    """Raise SceneError (naming the path) unless each of `paths` can be written
+    (output_files.unwritable): a run that cannot write its outputs fails before it starts, not
+    after it ran."""
     for path in paths:
-        path = Path(path)
-        if path.is_dir():
-            raise SceneError(f"{option} {path}: a folder is in the way of the file")
-        folder = path.parent
-        while not folder.exists() and folder != folder.parent:
-            if folder.is_symlink():
-                raise SceneError(f"{option} {path}: {folder} is a broken link")
-            folder = folder.parent
-        if folder in checked:
-            continue
-        if not folder.is_dir():
-            raise SceneError(f"{option} {path}: {folder} is a file, not a folder")
-        try:
-            with tempfile.TemporaryFile(dir=folder):
-                pass
-        except OSError as error:
-            raise SceneError(f"{option} {path}: cannot write in {folder} ({error.strerror or error})") from None
-        checked.add(folder)
+        reason = unwritable(path)
+        if reason is not None:
+            raise SceneError(f"{option} {path}: {reason}")
 
 
 if __name__ == "__main__":
