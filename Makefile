@@ -4,7 +4,10 @@
 #   make test        build the environment, then run the whole test suite (what CI runs, ~5 min)
 # `make reproduce` picks up where a killed run stopped: it clears the lock the run left (only
 # when no Snakemake run works in this directory: diskimpact.stale_lock) and profiles/local
-# reruns the jobs that were cut off. RESULTS=folder writes elsewhere, TARGETS=... builds less.
+# reruns the jobs that were cut off. Ctrl-C, a SIGTERM, even a SIGKILL of make stops it, jobs and
+# all, within seconds (Snakemake runs under diskimpact.interruptible, which the recipe execs, so
+# that it is make's own child, reached by its signals and its end). RESULTS=folder writes
+# elsewhere, TARGETS=... builds less.
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
@@ -30,7 +33,7 @@ env: $(BIN)/diskimpact
 
 reproduce: env
 	if $(BIN)/python -m diskimpact.stale_lock; then $(SNAKEMAKE) --unlock; fi
-	$(SNAKEMAKE)
+	exec $(BIN)/python -m diskimpact.interruptible $(SNAKEMAKE)
 
 # Both run JOBS pytest-xdist workers (the quick profile's tests in one, which builds it once:
 # tests/conftest.py). pytest exits 5 when it collects no test, and make passes any failure on.
