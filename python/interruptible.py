@@ -109,16 +109,21 @@ def session():
 
 
 def staged_files(pids):
-    """The files that processes `pids` hold open under a staged name, .NAME.XXXX.tmp (how the
-    package writes every output: diskimpact.record.files), which only their renaming ends."""
+    """The files that processes `pids` hold open under a staged name, .NAME.XXXX.tmp (a record's
+    files: diskimpact.record.files) or .NAME.PID.partial.EXT (a table, figure or movie:
+    diskimpact.output_files.staged), which only their renaming ends."""
     staged = set()
     for pid in pids:
         try:
             targets = [Path(os.readlink(fd)) for fd in Path(f"/proc/{pid}/fd").iterdir()]
         except OSError:
             continue              # it ended, or is not ours to look at
-        staged.update(path for path in targets if path.name.startswith(".") and path.name.endswith(".tmp"))
+        staged.update(path for path in targets if _is_staged(path.name))
     return staged
+
+
+def _is_staged(name):
+    return name.startswith(".") and (name.endswith(".tmp") or ".partial." in name)
 
 
 def _send(pids, sig):

@@ -73,8 +73,10 @@ def test_the_jobs_stop_when_the_wrapper_or_its_parent_is_killed(tmp_path, killed
     assert time.monotonic() - begun < 2 and not alive(job)
 
 
-def test_staged_files_the_killed_jobs_held_open_are_removed_and_nothing_else(tmp_path):
-    staged, log = tmp_path / ".A_radius6_T0_v0.1_s1.dump.k2x9q7.tmp", tmp_path / "job.log"
+@pytest.mark.parametrize("name", [".A_radius6_T0_v0.1_s1.dump.k2x9q7.tmp",   # a record's dump (record.files)
+                                  ".A_radius6.4242.partial.gif"])           # a movie (output_files.staged)
+def test_staged_files_the_killed_jobs_held_open_are_removed_and_nothing_else(tmp_path, name):
+    staged, log = tmp_path / name, tmp_path / "job.log"
     job = f'sleep 60 3> "{staged}" 2> "{log}" & echo $! > job.pid; wait'
     wrapper = started(["sh", "-c", job], tmp_path)
     assert staged.exists()
