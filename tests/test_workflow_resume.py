@@ -100,10 +100,11 @@ def test_make_reproduce_resumes_a_killed_run(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("signal_to, stop", [
-    ("make", signal.SIGTERM),        # kill, timeout --foreground
+    # SIGTERM to make alone (kill, timeout --foreground) reaches the wrapper as these do: its
+    # fast tests (test_interruptible.py) cover it, and each of these costs 35-45 s
     ("group", signal.SIGINT),        # Ctrl-C in a terminal
-    ("group", signal.SIGTERM),       # timeout
-], ids=["SIGTERM to make", "SIGINT to its group", "SIGTERM to its group"])
+    ("group", signal.SIGTERM),       # timeout, the case that hung
+], ids=["SIGINT to its group", "SIGTERM to its group"])
 def test_make_reproduce_stops_on_a_signal_and_resumes(tmp_path, signal_to, stop):
     workflow = copy_workflow(tmp_path / "work flow")
     config = yaml.safe_load((workflow.folder / "config.yaml").read_text())
