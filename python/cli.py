@@ -33,6 +33,7 @@ from .trajectory import check_every
 # The flags a --scene job (diskimpact.job) replaces.
 SCENE_FLAGS = ("model", "velocity", "temperature", "seed", "dt", "wall_decay", "tolerance", "calibration", "tag",
                "trajectory")
+LONG_RUN_SECONDS = 60  # a command expected to run longer says so first
 EXIT_BAD_INPUT = 2
 EXIT_RUN_FAILED = 1
 
@@ -418,7 +419,10 @@ def _check_budget(args, scenes):
     """SceneError unless the runs of `scenes` fit the budget the flags set (diskimpact.budget)."""
     limits = budget.Limits(hours=args.max_hours, memory_gb=args.max_memory, dump_gb=args.max_dump)
     budget.check_limits(limits)
-    budget.check_budget(scenes, limits, args.trajectory)
+    seconds = sum(estimate.seconds for estimate in budget.check_budget(scenes, limits, args.trajectory))
+    if seconds > LONG_RUN_SECONDS:
+        print(f"diskimpact: the run{'s' if len(scenes) > 1 else ''} will take at least {seconds / 60:.2g} min "
+              "on one core (--verbose shows the progress)", file=sys.stderr)
 
 
 def _refuse_existing(paths, force):

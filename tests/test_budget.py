@@ -110,3 +110,10 @@ def test_every_workflow_job_fits_the_default_budget():
         budget.check_budget(scenes, trajectory=row.trajectory)
         jobs += 1
     assert jobs > 100
+
+
+def test_a_long_run_within_the_budget_says_how_long_it_will_take_at_least(stubbed_runs, capsys):
+    with pytest.raises(WouldRun):
+        main(["impact", "--model", "B", "--modes", "40", "--velocity", "1e-6"])
+    line, = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith("diskimpact: the run will take at least ") and " min on one core" in line, line
