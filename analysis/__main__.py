@@ -30,12 +30,21 @@ from pathlib import Path
 import sys
 
 from diskimpact.calibration import CalibrationTableError
-from diskimpact.csv_files import read_csv, write_csv
+from diskimpact.csv_files import TableError, read_csv, write_csv
 from diskimpact.output_files import staged, unwritable
 from diskimpact.record import RecordError
 
 # Each command imports what it needs when it runs: a workflow job pays for its own imports only
 # (matplotlib, scipy.integrate, MDAnalysis take seconds, paid by every one of the profile's jobs).
+
+# The columns each table's readers need as finite numbers in every row (csv_files.read_csv):
+# a cut, garbled or emptied table is refused in one line, never drawn.
+IMPACTS = ("impact_velocity", "cor")                  # cor_T0.csv, a_vs_b.csv
+CONTACTS = IMPACTS + ("contact_time",)                 # contact_time.csv
+SAMPLES = IMPACTS + ("temperature", "seed")            # temperature_sweep.csv
+FORCES = ("impact_velocity", "time", "compression", "force")   # force_vs_compression.csv
+STATIC = ("load", "compression")                        # static laws
+CRITICAL = ("temperature",)                             # critical_velocity.csv (v_cr may be NaN: unresolved)
 
 
 def _table(args):
@@ -67,11 +76,11 @@ def _summary(args):
     from . import summary
 
     result = {
-        "figure1": summary.cor_summary(read_csv(args.cor)),
-        "decomposition": summary.decomposition(read_csv(args.cor)),
-        "figure2": summary.force_summary(read_csv(args.force)),
-        "figure3": summary.contact_time_summary(read_csv(args.contact)),
-        "a_vs_b": summary.a_vs_b_summary(read_csv(args.avb)),
+        "figure1": summary.cor_summary(read_csv(args.cor, IMPACTS)),
+        "decomposition": summary.decomposition(read_csv(args.cor, IMPACTS)),
+        "figure2": summary.force_summary(read_csv(args.force, FORCES)),
+        "figure3": summary.contact_time_summary(read_csv(args.contact, CONTACTS)),
+        "a_vs_b": summary.a_vs_b_summary(read_csv(args.avb, IMPACTS)),
     }
     _write_json(args.out, result)
 
@@ -79,20 +88,20 @@ def _summary(args):
 def _figure1(args):
     from . import figures
 
-    figures.figure_cor_vs_velocity(read_csv(args.table), args.out)
+    figures.figure_cor_vs_velocity(read_csv(args.table, IMPACTS), args.out)
 
 
 def _figure2(args):
     from . import figures
 
-    static_rows = read_csv(args.static) if args.static else None
-    figures.figure_force_vs_compression(read_csv(args.table), args.out, static_rows)
+    static_rows = read_csv(args.static, STATIC) if args.static else None
+    figures.figure_force_vs_compression(read_csv(args.table, FORCES), args.out, static_rows)
 
 
 def _static_contact(args):
     from . import static_summary
 
-    rows = [row for path in args.runs for row in read_csv(path)]
+    rows = [row for path in args.runs for row in read_csv(path, STATIC)]
     write_csv(args.out, rows)
     _write_json(args.summary, static_summary.static_summary(rows))
 
@@ -101,10 +110,10 @@ def _figure3(args):
     from . import figures, summary
     from .fits import contact_time_fit
 
-    rows = read_csv(args.table)
+    rows = read_csv(args.table, CONTACTS)
     elastic = [r for r in rows if not summary.is_plastic(r)]
     fit = contact_time_fit([r["impact_velocity"] for r in elastic], [r["contact_time"] for r in elastic])
-    figures.figure_contact_time(rows, read_csv(args.theory), fit, args.out)
+    figures.figure_contact_time(rows, read_csv(args.theory, ("impact_velocity",)), fit, args.out)
 
 
 def _critical(args):
@@ -112,7 +121,7 @@ def _critical(args):
 
     from . import temperature
 
-    rows = read_csv(args.sweep)
+    rows = read_csv(args.sweep, SAMPLES)
     table, replicas = temperature.critical_table(rows, args.high)
     write_csv(args.out, table)
     names = temperature.models_in(rows)
@@ -132,6 +141,17 @@ def _critical(args):
            if temperature.plastic_onset(rows, m) is not None},
     }
     _write_json(args.summary, result)
+
+
+def _read_json(path):
+    """A JSON object the workflow wrote (a summary); TableError if it is none."""
+    try:
+        value = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, ValueError) as error:
+        raise TableError(f"{path}: not a JSON summary ({_one_line(error)[:100]})") from None
+    if not isinstance(value, dict):
+        raise TableError(f"{path}: not a JSON object")
+    return value
 
 
 def _write_json(path, value):
@@ -156,16 +176,16 @@ def _finite_or_null(value):
 def _figure4(args):
     from . import figures
 
-    figures.figure_cor_vs_scaled_velocity(read_csv(args.sweep), read_csv(args.critical),
+    figures.figure_cor_vs_scaled_velocity(read_csv(args.sweep, SAMPLES), read_csv(args.critical, CRITICAL),
                                           args.out)
 
 
 def _figure5(args):
     from . import figures
 
-    summary_ = json.loads(Path(args.summary).read_text())
+    summary_ = _read_json(args.summary)
     fits = {value["model"]: value for key, value in summary_.items() if key.startswith("linear_law_")}
-    figures.figure_critical_velocity(read_csv(args.critical), fits, args.out)
+    figures.figure_critical_velocity(read_csv(args.critical, CRITICAL), fits, args.out)
 
 
 def _figure6(args):
@@ -189,8 +209,8 @@ def _figure6(args):
 def _figure7(args):
     from . import figures
 
-    decomposition = json.loads(Path(args.summary).read_text()).get("decomposition") if args.summary else None
-    figures.figure_a_vs_b(read_csv(args.table), args.out, decomposition)
+    decomposition = _read_json(args.summary).get("decomposition") if args.summary else None
+    figures.figure_a_vs_b(read_csv(args.table, IMPACTS), args.out, decomposition)
 
 
 def _calibration(args):
@@ -324,7 +344,7 @@ def main(argv=None):
         return 2
     try:
         args.func(args)
-    except (RecordError, CalibrationTableError) as error:
+    except (RecordError, CalibrationTableError, TableError) as error:
         print(f"diskimpact.analysis: error: {_one_line(error)}", file=sys.stderr)
         return 2
     except OSError as error:
