@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from diskimpact.scene import Scene
+from run_stubs import would_run
 from workflow_helpers import copy_workflow
 
 SMALL_RADIUS = 6  # 127 mass points
@@ -27,6 +28,19 @@ def small_scene():
         return Scene(**fields)
 
     return make
+
+
+@pytest.fixture
+def stubbed_runs(monkeypatch):
+    """The command line's run (and the lattice a run builds) replaced by run_stubs.would_run:
+    an input every check lets through raises WouldRun instead of running. The modules that
+    import build_disk by name are imported first, so that none of them keeps the stub."""
+    import diskimpact.linear.linear_model  # noqa: F401
+    import diskimpact.model_a.lammps_model  # noqa: F401
+    import diskimpact.network.pressing  # noqa: F401
+
+    monkeypatch.setattr("diskimpact.cli.run_impact", would_run)
+    monkeypatch.setattr("diskimpact.network.lattice.build_disk", would_run)
 
 
 @pytest.fixture(scope="session")

@@ -12,20 +12,9 @@ from diskimpact.cli import main
 from diskimpact.job import job_scene
 from diskimpact.scene import Scene
 from diskimpact.sheet import build_sheet
+from run_stubs import WouldRun
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-class WouldRun(Exception):
-    """The command got past every check to its first run."""
-
-
-@pytest.fixture
-def stubbed_runs(monkeypatch):
-    def would_run(*args, **kwargs):
-        raise WouldRun
-
-    monkeypatch.setattr("diskimpact.cli.run_impact", would_run)
 
 
 def _refusal(argv, capsys):

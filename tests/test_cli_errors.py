@@ -19,6 +19,7 @@ from diskimpact import models
 from diskimpact.cli import main
 from diskimpact.model_a.lammps_model import DECK
 from diskimpact.scene import SHARED_FIELDS, Scene, SceneError
+from run_stubs import WouldRun
 
 CLI = Path(sys.prefix) / "bin" / "diskimpact"
 ROOT = DECK.parents[1]
@@ -372,19 +373,6 @@ def test_analysis_help_keeps_its_command_list_one_to_a_line():
 
 PROPERTY = settings(max_examples=200, deadline=None, database=None, derandomize=True,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-
-
-class WouldRun(Exception):
-    """Raised by the stub that stands in for a run: the input was valid."""
-
-
-@pytest.fixture
-def stubbed_runs(monkeypatch):
-    def would_run(*args, **kwargs):
-        raise WouldRun
-
-    monkeypatch.setattr("diskimpact.cli.run_impact", would_run)
-    monkeypatch.setattr("diskimpact.network.lattice.build_disk", would_run)
 
 
 ANY_VALUE = st.one_of(
