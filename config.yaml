@@ -96,7 +96,7 @@ profiles:
       loads: [1.0e-4, 1.0e-2, 9]   # F/(Y R): first, last, count (log-spaced)
       models:
         - {model: A, radius: [40, 80]}
-        - {model: L, radius: [40, 80, 160]}  # R = 160: 92k sites, about 80 s a load
+        - {model: L, radius: [40, 80, 160]}  # R = 160: 92k sites, its nine loads in 31 s (one factorisation)
     a_vs_b:
       tolerance: 1.0e-4            # the knob effects quoted are 1e-3 and more
       velocities: [0.01, 0.1, 0.2]

@@ -7,17 +7,22 @@ back with F in total. The equilibrium minimises
 
     E(u) = u.K u / 2 + sum_i V(y_i) + (F / N) sum_i y_i,    y_i = rest height + u_iy,
 
-found by Newton's method with a sparse solve per iteration (the Hessian is K plus the wall's
-curvature on the y-coordinates). The horizontal translation and the rotation are the
-Hessian's null space; the load and the disk are mirror-symmetric about x = 0, so the
-solution has u_x = 0 on that axis, and pinning u_x of two sites on it removes both.
+found by Newton's method (the Hessian is K plus the wall's curvature on the y-coordinates).
+The horizontal translation and the rotation are the Hessian's null space; the load and the
+disk are mirror-symmetric about x = 0, so the solution has u_x = 0 on that axis, and pinning
+u_x of two sites on it removes both.
+
+K does not change with the load, only the few sites within the wall's reach do: K plus a
+unit spring under each bottom-row site (A, positive definite) is factored once per disk
+(ContactSolver), and each Newton step is an A-solve corrected on the contact coordinates
+(Woodbury), their columns of A^-1 kept across steps and loads.
 """
 
 import math
 
 import numpy as np
 from scipy import sparse
-from scipy.sparse.linalg import spsolve
+from scipy.sparse.linalg import splu
 
 from .dynamics import WALL_CUTOFF
 from .stiffness import stiffness_matrix
@@ -66,9 +71,8 @@ def press(disk, force, wall_decay, wall_strength):
     if not 0 < start < WALL_CUTOFF:
         raise ValueError(f"load {force:g} kappa d0 is outside the wall's range (start height {start:g} d0)")
     rest = disk.positions + np.array([0.0, start - lowest])
-    stiffness = stiffness_matrix(rest, disk.bonds)
-    pinned = 2 * np.array(axis_sites(rest))                      # their x-coordinates
-    free = np.setdiff1d(np.arange(2 * n), pinned)
+    solver = _solver(disk)
+    stiffness, free = solver.stiffness, solver.free
     u = np.zeros(2 * n)
 
     def energy_and_gradient(u):
@@ -82,10 +86,8 @@ def press(disk, force, wall_decay, wall_strength):
 
     energy, gradient, curvature = energy_and_gradient(u)
     for iteration in range(1, MAX_ITERATIONS + 1):
-        hessian = stiffness + sparse.diags(np.ravel(np.column_stack((np.zeros(n), curvature))))
-        reduced = hessian.tocsr()[free][:, free]
         step = np.zeros(2 * n)
-        step[free] = spsolve(reduced.tocsc(), -gradient[free])
+        step[free] = solver.solve(curvature, -gradient[free])
         scale = 1.0
         while True:  # backtrack: the exponential wall punishes a full step that overshoots
             trial = u + scale * step
@@ -102,6 +104,64 @@ def press(disk, force, wall_decay, wall_strength):
     positions = rest + u.reshape(n, 2)
     return summarise(disk, positions, wall_decay, wall_strength) | {
         "iterations": iteration, "residual": residual}
+
+
+class ContactSolver:
+    """Solves (K + diag(curvature on the y-coordinates)) s = r on the free coordinates of one
+    disk: A = K + 1 on each bottom-row y-coordinate is factored once (sparse LU), and the
+    difference from the wall's curvature, nonzero on the few coordinates within its reach and
+    the bottom row, is a low-rank correction (Woodbury): s = z - W (I + E W_S)^-1 E z_S, with
+    z = A^-1 r, W = A^-1 P the columns of those coordinates (kept) and E the difference."""
+
+    def __init__(self, disk):
+        n = disk.n_points
+        self.stiffness = stiffness_matrix(disk.positions, disk.bonds)   # the same at every height
+        pinned = 2 * np.array(axis_sites(disk.positions))                # their x-coordinates
+        self.free = np.setdiff1d(np.arange(2 * n), pinned)
+        where = np.full(2 * n, -1)
+        where[self.free] = np.arange(self.free.size)
+        self.y_index = where[1::2]                                       # site -> its y in the free vector
+        lowest = disk.positions[:, 1].min()
+        self.spring = np.zeros(n)
+        self.spring[disk.positions[:, 1] < lowest + 1e-9] = 1.0          # kappa / d0^2 under the bottom row
+        springs = np.zeros(2 * n)
+        springs[1::2] = self.spring
+        matrix = (self.stiffness + sparse.diags(springs)).tocsr()[self.free][:, self.free]
+        self.factor = splu(matrix.tocsc())
+        self.columns = {}
+
+    def _column(self, index):
+        if index not in self.columns:
+            unit = np.zeros(self.free.size)
+            unit[index] = 1.0
+            self.columns[index] = self.factor.solve(unit)
+        return self.columns[index]
+
+    def solve(self, curvature, rhs):
+        """s of (K + diag(curvature) on the sites' y) s = rhs, on the free coordinates."""
+        difference = curvature - self.spring
+        sites = np.flatnonzero(difference != 0)
+        z = self.factor.solve(rhs)
+        if sites.size == 0:
+            return z
+        coordinates = self.y_index[sites]
+        w = np.column_stack([self._column(i) for i in coordinates])
+        e = difference[sites]
+        inner = np.eye(sites.size) + e[:, None] * w[coordinates]
+        return z - w @ np.linalg.solve(inner, e * z[coordinates])
+
+
+_SOLVERS = {}
+
+
+def _solver(disk):
+    """The ContactSolver of `disk`, kept for the next load of the same disk (the last two disks)."""
+    key = (disk.n_points, hash(disk.positions.tobytes()), hash(disk.bonds.tobytes()))
+    if key not in _SOLVERS:
+        if len(_SOLVERS) >= 2:
+            _SOLVERS.pop(next(iter(_SOLVERS)))
+        _SOLVERS[key] = ContactSolver(disk)
+    return _SOLVERS[key]
 
 
 def summarise(disk, positions, wall_decay, wall_strength):
