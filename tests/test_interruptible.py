@@ -79,6 +79,10 @@ def test_staged_files_the_killed_jobs_held_open_are_removed_and_nothing_else(tmp
     staged, log = tmp_path / name, tmp_path / "job.log"
     job = f'sleep 60 3> "{staged}" 2> "{log}" & echo $! > job.pid; wait'
     wrapper = started(["sh", "-c", job], tmp_path)
+    for _ in range(100):       # the background job opens the file after its pid is written
+        if staged.exists():
+            break
+        time.sleep(0.05)
     assert staged.exists()
     wrapper.send_signal(signal.SIGTERM)
     wrapper.wait(timeout=10)
