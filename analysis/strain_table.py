@@ -29,8 +29,8 @@ import numpy as np
 
 from diskimpact import models
 from diskimpact.contact import CONTACT_FORCE_FRACTION
-from diskimpact.record.side_files import read_dump, read_series
-from diskimpact.trajectory import WALL_FORCE_COLUMN, dump_beside
+from diskimpact.record.side_files import read_dump, read_series, side_path
+from diskimpact.trajectory import RERUN, WALL_FORCE_COLUMN
 
 from .base import UnreadableRecord, read_record
 from diskimpact.strain import edge_strains, triangle_edges, triangle_strains
@@ -77,7 +77,7 @@ def open_trajectory(record_path):
     arrays = read_series(record_path, record)
     read_dump(record_path, record, arrays)
     radius = models.get(record.model).disk_radius(record.params)
-    return RunTrajectory(record, dump_beside(record, record_path), arrays["trajectory_reference"],
+    return RunTrajectory(record, side_path(record_path, record, "trajectory", RERUN), arrays["trajectory_reference"],
                          arrays["trajectory_triangles"], arrays["trajectory_masses"], radius)
 
 

@@ -63,18 +63,6 @@ class TrajectorySites:
     masses: np.ndarray | None = None
 
 
-def dump_beside(record, record_path):
-    """The dump beside the record (an ImpactRecord) read from `record_path`; TrajectoryError,
-    saying how to get one, if the record has none or its file is missing."""
-    name = record.outputs.get("trajectory")
-    if name is None:
-        raise TrajectoryError(f"{record_path}: the record has no trajectory: {RERUN}")
-    path = Path(record_path).with_name(name)
-    if not path.is_file():
-        raise TrajectoryError(f"{record_path}: its trajectory {path} is missing: {RERUN}")
-    return path
-
-
 def frame_steps(steps, every):
     """The steps at which a run of `steps` steps writes a frame: 0, every, 2 every, ..., steps."""
     written = list(range(0, steps + 1, every))

@@ -25,7 +25,7 @@ import numpy as np
 
 from .. import models
 from ..lammps_data import DataFileError, read_lammps_data
-from ..trajectory import RERUN, TrajectoryError, dump_beside, frame_steps, read_frames
+from ..trajectory import RERUN, TrajectoryError, frame_steps, read_frames
 from .types import CONFIGURATION_KEYS, SERIES_KEYS, RecordError
 
 TRAJECTORY_KEYS = ("trajectory_reference", "trajectory_triangles", "trajectory_masses", "trajectory_every")
@@ -41,15 +41,16 @@ class SideFileError(RecordError):
     message names the file and the field."""
 
 
-def side_path(record_path, record, role):
+def side_path(record_path, record, role, remedy=REBUILD):
     """The file of `role` (series, final_data, trajectory) beside the record at `record_path`;
-    SideFileError if the record names none or it is not there."""
+    SideFileError, saying `remedy`, if the record names none or it is not there."""
+    record_path = Path(record_path)
     name = record.outputs.get(role)
     if name is None:
-        raise SideFileError(f"{record_path}: outputs: the record names no {role} file; {REBUILD}")
-    path = Path(record_path).with_name(name)
+        raise SideFileError(f"{record_path}: outputs: the record names no {role} file; {remedy}")
+    path = record_path.with_name(name)
     if not path.is_file():
-        raise SideFileError(f"{path}: missing (its record {record_path.name} names it); {REBUILD}")
+        raise SideFileError(f"{path}: missing (its record {record_path.name} names it); {remedy}")
     return path
 
 
@@ -155,11 +156,11 @@ def read_dump(record_path, record, series):
     `series` its checked .npz (read_series); SideFileError unless the dump is one the run wrote:
     its layout, its frames at the steps the run wrote them (frame_steps of the record's steps
     and trajectory_every), its sites those of trajectory_reference, its sha256 the .npz's."""
+    path = side_path(record_path, record, "trajectory", RERUN)
     try:
-        path = dump_beside(record, record_path)
         steps, table = read_frames(path)
     except TrajectoryError as error:
-        raise SideFileError(str(error) if RERUN in str(error) else f"{error}: {RERUN}") from None
+        raise SideFileError(f"{error}: {RERUN}") from None
     expected = frame_steps(record.steps, int(series["trajectory_every"]))
     if list(steps) != expected:
         raise SideFileError(f"{path}: frames: {len(steps)} at steps {_steps_text(steps)}, the run wrote "
