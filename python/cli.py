@@ -251,15 +251,19 @@ def main(argv=None):
         print(f"diskimpact: error: {_one_line(error)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except (InstabilityError, ContactNotOverError, ModelError, ValidityError) as error:
-        command = getattr(args, "command", None)
-        said = "run failed, no COR reported" if command in ("impact", "sweep") else f"{command} failed, nothing written"
-        print(f"diskimpact: {said}: {_one_line(error)}", file=sys.stderr)
-        return EXIT_RUN_FAILED
-    except OSError as error:  # a disk that filled up or went away while the outputs were written
-        command = getattr(args, "command", None)
-        print(f"diskimpact: {'run' if command in ('impact', 'sweep', None) else command} failed, nothing written: "
+        failed = _what_failed(args)
+        print(f"diskimpact: {failed} failed, {'no COR reported' if failed == 'run' else 'nothing written'}: "
               f"{_one_line(error)}", file=sys.stderr)
         return EXIT_RUN_FAILED
+    except OSError as error:  # a disk that filled up or went away while the outputs were written
+        print(f"diskimpact: {_what_failed(args)} failed, nothing written: {_one_line(error)}", file=sys.stderr)
+        return EXIT_RUN_FAILED
+
+
+def _what_failed(args):
+    """'run' for an impact or a sweep (or before the command is known), else the command's name."""
+    command = getattr(args, "command", None)
+    return "run" if command in ("impact", "sweep", None) else command
 
 
 def describe_models():
@@ -437,9 +441,10 @@ def _refuse_existing(paths, force):
 def _check_writable(option, paths):
     """Raise SceneError (naming the path) unless each of `paths` can be written
     (output_files.unwritable): a run that cannot write its outputs fails before it starts, not
-    after it ran."""
+    after it ran (each folder asked once: a sweep has four outputs a seed)."""
+    writable = set()
     for path in paths:
-        reason = unwritable(path)
+        reason = unwritable(path, writable)
         if reason is not None:
             raise SceneError(f"{option} {path}: {reason}")
 
