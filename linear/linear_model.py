@@ -47,10 +47,6 @@ class LinearLatticeModel(SpringNetworkModel):
         project onto every mode each step)."""
         if scene.form != "modes":
             return super().run_work(scene)
-        from .normal_modes import MAX_RADIUS
-
-        if scene.radius > MAX_RADIUS:  # validate refuses it; count no big disk for it
-            return super().run_work(scene)
         rest = build_disk(scene.radius, float(scene.lattice_angle)).positions[:, 1]
         window_sites = int(((rest - rest.min()) <= scene.window).sum())
         return window_sites * (2 * len(rest) - 3), "window site-modes"
