@@ -75,9 +75,10 @@ def _theory(args):
 def _summary(args):
     from . import summary
 
+    cor = read_csv(args.cor, IMPACTS)
     result = {
-        "figure1": summary.cor_summary(read_csv(args.cor, IMPACTS)),
-        "decomposition": summary.decomposition(read_csv(args.cor, IMPACTS)),
+        "figure1": summary.cor_summary(cor),
+        "decomposition": summary.decomposition(cor),
         "figure2": summary.force_summary(read_csv(args.force, FORCES)),
         "figure3": summary.contact_time_summary(read_csv(args.contact, CONTACTS)),
         "a_vs_b": summary.a_vs_b_summary(read_csv(args.avb, IMPACTS)),
@@ -127,6 +128,7 @@ def _critical(args):
     names = temperature.models_in(rows)
     role = {m: models.get(m).role for m in names}   # the keys name each model's role, never the model
     laws = {m: temperature.linear_law(table, replicas, m) for m in names}
+    onsets = {m: temperature.plastic_onset(rows, m) for m in names}
     result = {
         "definition": (f"smallest v where the sample-mean COR falls {temperature.critical.MARGIN} "
                        "below the T = 0 curve, interpolated in ln v; 68 % bootstrap interval"),
@@ -137,8 +139,7 @@ def _critical(args):
         "super_elastic": temperature.super_elastic_census(rows, args.low),
         "tasaki_limit": temperature.TASAKI_LIMIT,
         "temperature_effect_high_velocity": {m: temperature.temperature_effect(rows, m) for m in names},
-        **{f"plastic_fraction_{role[m]}": temperature.plastic_onset(rows, m) for m in names
-           if temperature.plastic_onset(rows, m) is not None},
+        **{f"plastic_fraction_{role[m]}": onset for m, onset in onsets.items() if onset is not None},
     }
     _write_json(args.summary, result)
 

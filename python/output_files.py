@@ -9,11 +9,12 @@ from pathlib import Path
 import tempfile
 
 
-def unwritable(path):
+def unwritable(path, writable=None):
     """Why no file can be written at `path`, in words, or None: a folder in its way, a file where
     one of its folders must be, or a folder it cannot write in. A folder that does not exist yet
     is no reason (the writer makes it): the nearest one above that exists is asked. Creates
-    nothing that stays."""
+    nothing that stays. writable: a set of folders found writable already (by calls before),
+    not asked again and added to, for a caller with many outputs in few folders."""
     path = Path(path)
     if path.is_dir():
         return "a folder is in the way of the file"
@@ -22,6 +23,8 @@ def unwritable(path):
         if folder.is_symlink():
             return f"{folder} is a broken link"
         folder = folder.parent
+    if writable is not None and folder in writable:
+        return None
     if not folder.is_dir():
         return f"{folder} is a file, not a folder"
     try:
@@ -29,6 +32,8 @@ def unwritable(path):
             pass
     except OSError as error:
         return f"cannot write in {folder} ({error.strerror or error})"
+    if writable is not None:
+        writable.add(folder)
     return None
 
 
