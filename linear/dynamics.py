@@ -2,10 +2,12 @@
 
 Units are model A's (m = kappa = d0 = k_B = 1, c = 1). The wall is model A's, V0 exp(-a y) on
 every site for y < 1 d0 (shifted to zero there, as fix wall/table is), the start and the end
-of contact are model A's deck's: the lowest site starts at the gap where its wall energy is
-eps m v^2 / 2 (plus 3 sqrt(T) d0 for a thermal disk), and the contact is over when the centre
-of mass moves away, the wall energy is back below eps m v^2 / 2 and, for a thermal disk, the
-centre of mass is back at its start height; all checked every sample_every steps.
+of contact are model A's deck's (diskimpact.network.start_gap): at T = 0 the lowest site starts
+at the wall's reach, where its wall energy is eps m v^2 / 2; a thermal disk first runs free for
+FREE_RUN_TIME, its centre of mass then starts where the deepest dip of that run would just touch
+the reach. The contact is over when the centre of mass moves away, the wall energy is back below
+eps m v^2 / 2 and, for a thermal disk, its lowest site is above the reach by that excursion;
+all checked every sample_every steps.
 """
 
 import math
@@ -13,7 +15,7 @@ import math
 import numpy as np
 
 from ..errors import ContactNotOverError, InstabilityError
-from ..network.start_gap import gap_for
+from ..network.start_gap import free_steps, gap_for, wall_reach
 from ..trajectory import DumpWriter, box_around
 from .stiffness import spring_energy, stiffness_matrix
 
@@ -53,19 +55,34 @@ def run(disk, scene, trajectory=None):
     trajectory: a diskimpact.trajectory.TrajectoryRequest: every site is written to its dump at
     step 0, every trajectory.every steps and at the end (result["frames"] counts them)."""
     v, a, v0 = scene.impact_velocity, scene.wall_decay, scene.wall_strength
-    gap = gap_for(v, a, v0, scene.gap_tolerance, scene.temperature)
-    rest = disk.positions + np.array([0.0, gap - disk.positions[:, 1].min()])
-    stiffness = stiffness_matrix(rest, disk.bonds)
+    dt, every = scene.dt, scene.sample_every
+    reach = wall_reach(v, a, v0, scene.gap_tolerance)
+    free = free_steps(scene.temperature, dt, every)
+    if free:
+        rest = disk.positions.copy()
+        stiffness = stiffness_matrix(rest, disk.bonds)
+        x, velocity, excursion = _free_run(rest, stiffness, thermal_velocities(rest, scene.temperature, scene.seed),
+                                           dt, every, free)
+        depth = float(rest[:, 1].mean() - rest[:, 1].min())
+        shift = np.array([0.0, reach + depth + excursion - float(x[:, 1].mean())])
+        rest += shift
+        x += shift
+        gap = float(x[:, 1].min())
+    else:
+        excursion = 0.0
+        gap = gap_for(v, a, v0, scene.gap_tolerance, scene.temperature)
+        rest = disk.positions + np.array([0.0, gap - disk.positions[:, 1].min()])
+        stiffness = stiffness_matrix(rest, disk.bonds)
+        x = rest.copy()
+        velocity = np.zeros_like(x)
+        if scene.temperature > 0:
+            velocity += thermal_velocities(rest, scene.temperature, scene.seed)
+    velocity[:, 1] -= v
+    n = len(x)
     # the sites the wall acts on: all (model A's wall) or the rim, those with fewer than 6 bonds
     walled = None if scene.wall_sites == "all" else np.flatnonzero(disk.coordination() < 6)
-    x = rest.copy()
-    velocity = np.zeros_like(x)
-    if scene.temperature > 0:
-        velocity += thermal_velocities(rest, scene.temperature, scene.seed)
-    velocity[:, 1] -= v
-    dt, every, n = scene.dt, scene.sample_every, len(x)
     threshold = scene.gap_tolerance * 0.5 * v * v
-    start_height = float(rest[:, 1].mean())
+    start_height = float(x[:, 1].mean())
 
     def forces(positions):
         spring = -(stiffness @ (positions - rest).ravel()).reshape(n, 2)
@@ -102,7 +119,8 @@ def run(disk, scene, trajectory=None):
                                    f"{scene.energy_drift_bound:g} at step {step}: the run went unstable")
         if ymin <= 0:
             raise InstabilityError(f"model L, v = {v} c: a site reached the wall at step {step}")
-        if vcm > 0 and wall_energy < threshold and (scene.temperature <= 0 or ycm >= start_height):
+        if vcm > 0 and wall_energy < threshold and (scene.temperature <= 0 or _away(free, ymin, reach + excursion,
+                                                                                    ycm, start_height)):
             over = True
             break
     if dump is not None:
@@ -111,10 +129,41 @@ def run(disk, scene, trajectory=None):
     if not over:
         raise ContactNotOverError(f"model L, v = {v} c: contact not over after {scene.max_steps} steps")
     series = dict(zip(("time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift"), map(np.array, zip(*rows))))
-    result = {"cor": vcm / v, "steps": step, "gap": gap, "drift": drift,
+    result = {"cor": vcm / v, "steps": step, "gap": gap, "drift": drift, "reach": reach, "excursion": excursion,
+              "free_steps": free,
               "start_height": start_height, "wall_sites": n if walled is None else len(walled),
               "frames": 0 if dump is None else dump.writer.frames}
     return result, series, x
+
+
+def _free_run(rest, stiffness, velocity, dt, every, steps):
+    """(positions, velocities, excursion) of the disk after `steps` of free Verlet from its rest
+    sites with `velocity`: no wall, no flight. The excursion (d0) is the deepest dip of the lowest
+    site below its rest depth under the centre of mass, sampled every `every` steps from the start."""
+    x, velocity, n = rest.copy(), velocity.copy(), len(rest)
+
+    def springs(positions):
+        return -(stiffness @ (positions - rest).ravel()).reshape(n, 2)
+
+    def depth(positions):
+        return float(positions[:, 1].mean() - positions[:, 1].min())
+
+    force = springs(x)
+    rest_depth = deepest = depth(x)
+    for step in range(1, steps + 1):
+        velocity += 0.5 * dt * force
+        x += dt * velocity
+        force = springs(x)
+        velocity += 0.5 * dt * force
+        if step % every == 0:
+            deepest = max(deepest, depth(x))
+    return x, velocity, deepest - rest_depth
+
+
+def _away(free, ymin, clear, ycm, start_height):
+    """Whether a thermal disk moving away is out of the wall's reach: its lowest site above `clear`
+    (the reach plus the free run's excursion), or without a free run its centre back at its start."""
+    return ymin >= clear if free else ycm >= start_height
 
 
 class _Frames:

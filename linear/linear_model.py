@@ -63,6 +63,7 @@ class LinearLatticeModel(SpringNetworkModel):
         return super().run_work(scene)[0]
 
     def validate(self, scene):
+        super().validate(scene)
         if scene.form != "modes":
             return
         from .normal_modes import MAX_RADIUS
@@ -115,8 +116,12 @@ class LinearLatticeModel(SpringNetworkModel):
         settings = {"gap": result["gap"], "wall_sites": int(result["wall_sites"]), "integrator": integrator,
                     "wall": "V0 exp(-a y) on every site, shifted to zero at y = 1 d0",
                     "start_height_of_centre": result["start_height"]} | extra
+        if result.get("free_steps"):
+            settings |= {"reach": result["reach"], "excursion": result["excursion"],
+                         "free_steps": result["free_steps"], "free_time": result["free_steps"] * scene.dt}
         impact = network_result(scene, disk, result, series, final, settings,
-                                {"wall_sites": "sites", "gap": "d0", "start_height_of_centre": "d0", "modes": "modes"})
+                                {"wall_sites": "sites", "gap": "d0", "start_height_of_centre": "d0", "modes": "modes",
+                                 "reach": "d0", "excursion": "d0", "free_steps": "steps", "free_time": "sqrt(m / kappa)"})
         check_validity(scene, impact.results)
         if trajectory is not None:
             impact.trajectory = lattice_trajectory(impact, result["frames"], trajectory.every)

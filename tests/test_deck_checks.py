@@ -44,7 +44,7 @@ DECK_BAD_VALUES = {
     "a zero": ("a", "0"), "V0 negative": ("V0", "-1"), "eps zero": ("eps", "0"), "eps one": ("eps", "1"),
     "every zero": ("every", "0"), "every fractional": ("every", "2.5"), "maxsteps zero": ("maxsteps", "0"),
     "maxsteps fractional": ("maxsteps", "1.5"), "ntable one": ("ntable", "1"), "seed zero": ("seed", "0"),
-    "margin negative": ("margin", "-1"), "driftmax zero": ("driftmax", "0"),
+    "margin negative": ("margin", "-1"), "thermalise negative": ("thermalise", "-1"), "driftmax zero": ("driftmax", "0"),
     "trajectory negative": ("trajectory", "-200"), "trajectory fractional": ("trajectory", "2.5"),
 }
 

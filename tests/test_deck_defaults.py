@@ -9,7 +9,7 @@ from diskimpact import defaults, units
 from diskimpact.model_a.deck_files import WALL_TABLE_POINTS
 from diskimpact.model_a.lammps_model import DECK, MODEL
 from diskimpact.network.network_model import LATTICE_DT, LATTICE_RADIUS, LATTICE_WALL_DECAY
-from diskimpact.network.start_gap import THERMAL_MARGIN
+from diskimpact.network.start_gap import FREE_RUN_TIME, THERMAL_MARGIN
 from diskimpact.scene import SHARED_FIELDS
 
 
@@ -28,6 +28,7 @@ def deck_defaults():
     ("ntable", WALL_TABLE_POINTS),
     ("eps", defaults.GAP_TOLERANCE),
     ("margin", THERMAL_MARGIN),
+    ("thermalise", FREE_RUN_TIME),
     ("every", SHARED_FIELDS["sample_every"][0]),
     ("maxsteps", SHARED_FIELDS["max_steps"][0]),
     ("driftmax", defaults.ENERGY_DRIFT_BOUND),

@@ -13,6 +13,7 @@ from diskimpact.model_a.deck import deck_variables, lammps_class
 from diskimpact.model_a.lammps_model import DECK
 from diskimpact.model_a.deck_files import write_disk_data, write_wall_table
 from diskimpact.network.lattice import build_disk
+from diskimpact.network.start_gap import free_steps
 
 LMP = Path(sys.prefix) / "bin" / "lmp"
 
@@ -44,14 +45,13 @@ def test_same_seed_gives_the_same_record(small_scene):
     assert other.cor != first.cor
 
 
-def test_thermal_start_has_requested_temperature_and_no_net_motion(small_scene, tmp_path):
-    disk = build_disk(8)
-    scene = small_scene(radius=8, impact_velocity=0.05, temperature=0.02, seed=5, max_steps=1)
-    write_disk_data(tmp_path / "disk.data", disk)
+def _deck_start(scene, tmp_path, **overrides):
+    """(positions, velocities, result file) of the deck's start for `scene`: no step of the impact run."""
+    write_disk_data(tmp_path / "disk.data", build_disk(scene.radius))
     write_wall_table(tmp_path / "wall.table", scene.wall_decay, scene.wall_strength)
     args = ["-nocite", "-log", "none", "-screen", "none"]
     variables = deck_variables(scene, tmp_path / "disk.data", tmp_path / "wall.table", tmp_path / "x")
-    variables["maxsteps"] = "0"
+    variables |= {"maxsteps": "0"} | overrides
     for name, value in variables.items():
         args += ["-var", name, value]
     lmp = lammps_class()(cmdargs=args)
@@ -59,13 +59,45 @@ def test_thermal_start_has_requested_temperature_and_no_net_motion(small_scene, 
     x = lmp.numpy.extract_atom("x")[:, :2].copy()
     v = lmp.numpy.extract_atom("v")[:, :2].copy()
     lmp.close()
-    assert np.allclose(v.mean(axis=0), [0.0, -0.05], atol=1e-12)
+    result = dict(line.split() for line in (tmp_path / "x.result.txt").read_text().splitlines())
+    return x, v, {key: float(value) for key, value in result.items()}
+
+
+def _internal_motion(x, v):
+    """(kinetic temperature with 2N - 2 degrees of freedom, angular momentum) of the motion about the centre."""
     internal = v - v.mean(axis=0)
     relative = x - x.mean(axis=0)
     angular = np.sum(relative[:, 0] * internal[:, 1] - relative[:, 1] * internal[:, 0])
+    return np.sum(internal**2) / (2 * len(x) - 2), angular
+
+
+def test_old_thermal_start_has_requested_temperature_and_no_net_motion(small_scene, tmp_path):
+    scene = small_scene(radius=8, impact_velocity=0.05, temperature=0.02, seed=5, max_steps=10**6)
+    x, v, result = _deck_start(scene, tmp_path, thermalise="0")
+    assert np.allclose(v.mean(axis=0), [0.0, -0.05], atol=1e-12)
+    temperature, angular = _internal_motion(x, v)
     assert abs(angular) < 1e-10
-    dof = 2 * len(x) - 2
-    assert np.sum(internal**2) / dof == pytest.approx(0.02, rel=1e-9)
+    assert temperature == pytest.approx(0.02, rel=1e-9)
+    assert result["free_steps"] == 0 and result["gap"] == pytest.approx(x[:, 1].min(), abs=1e-12)
+
+
+def test_free_run_settles_the_kinetic_temperature_and_places_the_deepest_dip_at_the_reach(small_scene, tmp_path):
+    """After the free run the kinetic temperature is near T/2 (equipartition), momentum and
+    angular momentum are still zero, and the centre of mass stands the rest depth plus the
+    measured excursion above the reach, so that the lowest site is out of it."""
+    scene = small_scene(radius=8, impact_velocity=0.05, temperature=0.02, seed=5, max_steps=10**6)
+    x, v, result = _deck_start(scene, tmp_path)
+    assert result["free_steps"] == free_steps(0.02, scene.dt, scene.sample_every) > 0
+    assert np.allclose(v.mean(axis=0), [0.0, -0.05], atol=1e-12)
+    temperature, angular = _internal_motion(x, v)
+    assert abs(angular) < 1e-9
+    assert 0.3 < temperature / 0.02 < 0.7
+    rest = build_disk(8).positions
+    rest_depth = rest[:, 1].mean() - rest[:, 1].min()
+    assert 0 < result["excursion"] < 3 * np.sqrt(0.02)
+    assert x[:, 1].mean() == pytest.approx(result["reach"] + rest_depth + result["excursion"], abs=1e-9)
+    assert x[:, 1].min() >= result["reach"] - 1e-12
+    assert result["gap"] == pytest.approx(x[:, 1].min(), abs=1e-12)
 
 
 def test_deck_alone_and_driver_agree(small_scene, tmp_path):

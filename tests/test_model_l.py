@@ -10,8 +10,11 @@ from diskimpact.cli import main
 from diskimpact.errors import InstabilityError
 from diskimpact.runner import run_impact
 from diskimpact.network.lattice import build_disk, spring_energy
+from diskimpact.linear import dynamics
 from diskimpact.linear.dynamics import thermal_velocities
 from diskimpact.linear.stiffness import stiffness_matrix
+from diskimpact.models import SceneError
+from diskimpact.network.start_gap import free_steps
 from diskimpact.record import load_record
 from diskimpact.scene import Scene
 
@@ -71,12 +74,25 @@ def test_thermal_start_is_model_a_protocol():
     assert not np.allclose(velocities, thermal_velocities(disk.positions, 0.03, seed=8))
 
 
-def test_same_seed_same_record_and_a_thermal_run_ends_back_at_its_start_height():
+def test_same_seed_same_record_and_a_thermal_run_starts_and_ends_clear_of_the_reach():
+    """The free run's deepest dip, put at the wall's reach, leaves the lowest site above it; the
+    run ends once the lowest site is the same excursion above the reach again, moving away."""
     first = run_impact(scene(temperature=0.01, seed=3, impact_velocity=0.1))
     again = run_impact(scene(temperature=0.01, seed=3, impact_velocity=0.1))
     other = run_impact(scene(temperature=0.01, seed=4, impact_velocity=0.1))
     assert first.cor == again.cor and first.steps == again.steps
     assert first.cor != other.cor
+    settings = first.settings
+    assert settings["free_steps"] == free_steps(0.01, first.params["dt"], first.params["sample_every"]) > 0
+    assert settings["gap"] >= settings["reach"] > 0 and settings["excursion"] > 0
+    result, series, _ = dynamics.run(build_disk(5), scene(temperature=0.01, seed=3, impact_velocity=0.1))
+    assert result["cor"] == first.cor and result["excursion"] == settings["excursion"]
+    assert series["ymin"][-1] >= settings["reach"] + settings["excursion"] and series["vcm"][-1] > 0
+
+
+def test_a_thermal_start_that_outlasts_max_steps_is_refused():
+    with pytest.raises(SceneError, match="runs free for"):
+        scene(temperature=0.01, max_steps=100)
 
 
 def test_a_step_beyond_the_stability_limit_stops_with_an_error():

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 
 from ..errors import InstabilityError, ModelError
-from ..network.start_gap import THERMAL_MARGIN
+from ..network import start_gap
 
 # LAMMPS errors that mean the dynamics failed rather than the input.
 INSTABILITY_MARKERS = ("inside fix wall", "Lost atoms", "Out of range", "halt condition",
@@ -53,7 +53,8 @@ def deck_variables(scene, datafile, tablefile, out_prefix, trajectory=None):
         "datafile": deck_word(datafile),
         "tablefile": deck_word(tablefile),
         "eps": repr(float(scene.gap_tolerance)),
-        "margin": repr(THERMAL_MARGIN),
+        "margin": repr(start_gap.THERMAL_MARGIN),
+        "thermalise": repr(start_gap.FREE_RUN_TIME),
         "every": str(scene.sample_every),
         "maxsteps": str(scene.max_steps),
         "driftmax": repr(float(scene.energy_drift_bound)),

@@ -140,7 +140,7 @@ def _input_folder():
 
 def _read_result(path):
     values = dict(line.split() for line in Path(path).read_text().splitlines() if line.strip())
-    return {key: (int(v) if key in ("steps", "contact_over") else float(v)) for key, v in values.items()}
+    return {key: (int(v) if key in ("steps", "contact_over", "free_steps") else float(v)) for key, v in values.items()}
 
 
 def _read_series(path):
@@ -149,16 +149,24 @@ def _read_series(path):
 
 
 def _impact_result(scene, disk, result, series, positions, lammps_version):
+    if scene.temperature > 0:
+        start = {"reach": result["reach"], "excursion": result["excursion"], "free_steps": result["free_steps"],
+                 "free_time": result["free_steps"] * scene.dt,
+                 "contact_over": "v_cm > 0, wall energy below its start level, lowest site above the reach "
+                                 "by the free run's excursion"}
+        start_units = {"reach": "d0", "excursion": "d0", "free_steps": "steps", "free_time": "sqrt(m / kappa)"}
+    else:
+        start = {"gap_formula": gap_for(scene.impact_velocity, scene.wall_decay, scene.wall_strength,
+                                        scene.gap_tolerance),
+                 "contact_over": "v_cm > 0, wall energy below its start level"}
+        start_units = {"gap_formula": "d0"}
     settings = {
         "gap": result["gap"],
-        "gap_formula": gap_for(scene.impact_velocity, scene.wall_decay, scene.wall_strength,
-                               scene.gap_tolerance, scene.temperature),
-        "contact_over": "v_cm > 0, wall energy below its start level"
-                        + (", centre of mass back at its start height" if scene.temperature > 0 else ""),
+        **start,
         "integrator": "velocity Verlet (LAMMPS fix nve)",
         "deck": DECK.name,
         "deck_sha256": hashlib.sha256(DECK.read_bytes()).hexdigest(),
     }
     return network_result(scene, disk, result, series, positions, settings,
-                          {"gap": "d0", "gap_formula": "d0"},
+                          {"gap": "d0"} | start_units,
                           {"lammps": str(lammps_version), "lammps_wheel": importlib.metadata.version("lammps")})

@@ -6,10 +6,11 @@ import numpy as np
 
 from .. import contact
 from .. import units as units_
-from ..models import Knob, Model
+from ..models import Knob, Model, SceneError
 from ..record import Configuration, ImpactResult
 from ..trajectory import TrajectorySites
 from .lattice import lattice_indices, plastic_measures, triangles
+from . import start_gap
 
 # The paper's lattice disk (Hayakawa & Kuninaka 2001), in lattice units.
 LATTICE_RADIUS = 20                 # d0; 1459 mass points
@@ -58,6 +59,19 @@ class SpringNetworkModel(Model):
 
     def work(self, record):
         return record.settings["n_points"], "point-steps"
+
+    def validate(self, scene):
+        """A thermal disk runs free for FREE_RUN_TIME before it is placed (start_gap): refuse a
+        max_steps that would end the run before its flight begins."""
+        steps = start_gap.free_steps(scene.temperature, scene.dt, scene.sample_every)
+        if steps >= scene.max_steps:
+            raise SceneError(f"a thermal disk runs free for {steps} steps before it is placed "
+                             f"({start_gap.FREE_RUN_TIME:g} sqrt(m/kappa) at dt = {scene.dt:g}), not fewer than "
+                             f"max_steps = {scene.max_steps}: raise max_steps or the time step")
+
+    def step_estimate(self, scene):
+        """Model's estimate plus a thermal disk's free run."""
+        return super().step_estimate(scene) + start_gap.free_steps(scene.temperature, scene.dt, scene.sample_every)
 
     def run_work(self, scene):
         return site_count(scene.radius), "points"
