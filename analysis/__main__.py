@@ -140,6 +140,7 @@ def _critical(args):
         "tasaki_limit": temperature.TASAKI_LIMIT,
         "temperature_effect_high_velocity": {m: temperature.temperature_effect(rows, m) for m in names},
         **{f"plastic_fraction_{role[m]}": onset for m, onset in onsets.items() if onset is not None},
+        "step_bias_check": temperature.step_bias_check(rows),
     }
     _write_json(args.summary, result)
 

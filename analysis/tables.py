@@ -38,6 +38,8 @@ class RecordTable(RecordAnalysis):
         row["plastic"] = None if plastic is None else int(plastic)
         row["tolerance"] = record.tolerance_text
         row["predicted_error"] = (record.tolerance or {}).get("predicted_error")
+        if "standard_error_predicted" in (record.tolerance or {}):  # a bound relative to the sample mean's error
+            row["standard_error_predicted"] = record.tolerance["standard_error_predicted"]
         clash = sorted(set(record.results) & set(row))
         if clash:
             raise ValueError(f"{path}: model {record.model}'s result {clash[0]!r} has the name of a shared column")

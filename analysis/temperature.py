@@ -110,6 +110,33 @@ def temperature_effect(rows, model, v_min=0.1):
     return effect
 
 
+def step_bias_check(rows):
+    """Per (model, T, v) whose samples ran under a standard_error tolerance: the bound on the time
+    step's bias (predicted_error) against the standard error the samples show, and whether the
+    bound stays within the requested fraction of it. The fraction is the row's
+    `tolerance` (standard_error=F); the predicted standard error came from the calibration."""
+    points = []
+    samples, _ = group_samples(rows)
+    for (model, temperature), by_velocity in sorted(samples.items()):
+        for velocity, group in sorted(by_velocity.items()):
+            tolerance = str(group[0].get("tolerance") or "")
+            if not tolerance.startswith("standard_error="):
+                continue
+            fraction = float(tolerance.partition("=")[2])
+            cors = np.array([r["cor"] for r in group], dtype=float)
+            error = float(cors.std(ddof=1) / math.sqrt(cors.size)) if cors.size > 1 else math.nan
+            bias = group[0]["predicted_error"]
+            points.append({"model": model, "temperature": temperature, "impact_velocity": velocity,
+                           "samples": int(cors.size), "dt": group[0]["dt"], "fraction": fraction,
+                           "bias_bound": bias, "standard_error": error,
+                           "standard_error_predicted": group[0].get("standard_error_predicted"),
+                           "bias_over_standard_error": None if bias is None else bias / error,
+                           "within": bias is not None and bias <= fraction * error})
+    return {"points": points, "count": len(points), "within": sum(p["within"] for p in points),
+            "largest_bias_over_standard_error": max((p["bias_over_standard_error"] for p in points
+                                                     if p["bias_over_standard_error"] is not None), default=None)}
+
+
 def plastic_onset(rows, model):
     """Per T: fraction of samples its model judges plastic (model A: inverted triangles) at each
     velocity; None for a model that cannot deform plastically."""

@@ -226,7 +226,8 @@ def _scene_of_flags(args, seed):
         explicit = set(knobs) | ({"dt"} if args.dt is not None else set())
         scene, chosen = tolerance.apply(scene, args.tolerance, explicit,
                                         args.calibration or tolerance.DEFAULT_TABLE,
-                                        warn=seed == getattr(args, "first_seed", seed))
+                                        warn=seed == getattr(args, "first_seed", seed),
+                                        samples=len(args.seeds) if getattr(args, "seeds", None) else 1)
         choice = chosen.to_dict()
     return scene, choice
 

@@ -58,7 +58,7 @@ class Row:
 
             explicit = set(self.fields) - {"model", "velocity", "temperature", "seed"}
             scene, chosen = tolerance.apply(scene, self.tolerance, explicit, calibration or tolerance.DEFAULT_TABLE,
-                                            warn=False)
+                                            warn=False, samples=len(self.seeds) if self.seeds else 1)
             choice = chosen.to_dict()
         return make_job(scene, choice, self.tags, self.seeds, self.trajectory)
 

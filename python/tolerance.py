@@ -23,6 +23,13 @@ reference and the cost per impact. For a scene and a tolerance TOL on a measure:
    disk's COR is a small difference of large thermal momenta). Any bracketing row that
    stopped (unstable, contact not over) rules the value out.
 4. The cheapest value (mean wall seconds at the bracketing rows) whose prediction is <= TOL.
+   At T > 0 the bound may instead be a fraction F of the point's own standard error
+   (`standard_error=F`, 0.25 by default in the paper profile): a bias b adds b^2 to the mean's
+   squared error sigma^2, so b <= F sigma adds at most sqrt(1 + F^2) - 1 to its root-mean-square
+   error (3 % at 0.25). The standard error is predicted as the calibration's sample spread at
+   the bracketing velocities (the smaller, pooled over the ladder's finished rows), scaled by
+   sqrt(T / T_cal) (thermal momenta go as sqrt(M k_B T)), over sqrt(the study's samples); the
+   table of the sweep then checks the bound against the samples that ran.
    None (an ill-conditioned scene, e.g. a plastic impact whose COR moves by 1e-2 between the
    paper's step and half of it): the paper's settings, said on stderr.
 
@@ -45,6 +52,7 @@ from .models import SceneError, is_number
 
 DEFAULT_TABLE = paths.default_calibration_table()
 DEFAULT_SAFETY = 2.0
+STANDARD_ERROR = "standard_error"  # the measure of a bound relative to a sample mean's standard error
 # Scene fields that say what is simulated at which cost, never how accurately.
 _FREE_FIELDS = {"impact_velocity", "temperature", "seed", "sample_every", "max_steps"}
 
@@ -59,18 +67,32 @@ class Tolerance:
     def __str__(self):
         return f"{self.measure}={self.error:g}"
 
+    @property
+    def relative(self):
+        """Whether the bound is a fraction of the sample mean's standard error (T > 0 only)."""
+        return self.measure == STANDARD_ERROR
+
+    @property
+    def column(self):
+        """The calibration table's column of the error this bound is on."""
+        return ERROR_COLUMNS["cor" if self.relative else self.measure]
+
 
 def parse_tolerance(text):
-    """'1e-3' (the COR) or 'contact_time=1e-3' -> Tolerance; SceneError if it is not one."""
+    """'1e-3' (the COR), 'contact_time=1e-3' or 'standard_error=0.25' (the COR's bias as a
+    fraction of a sample mean's standard error) -> Tolerance; SceneError if it is not one."""
     measure, sep, value = str(text).rpartition("=")
     measure = measure if sep else "cor"
     try:
         error = float(value)
     except ValueError:
         error = None
-    if measure not in ERROR_COLUMNS or error is None or not is_number(error) or not 0 < error <= 1:
+    if measure == STANDARD_ERROR and (error is None or not is_number(error) or not 0 < error <= 1):
+        raise SceneError(f"--tolerance standard_error=F: the fraction of the standard error must be in (0, 1], "
+                         f"got {text!r}")
+    if measure not in (*ERROR_COLUMNS, STANDARD_ERROR) or error is None or not is_number(error) or not 0 < error <= 1:
         raise SceneError(f"--tolerance must be an error in (0, 1], optionally as MEASURE=ERROR with "
-                         f"MEASURE one of {', '.join(ERROR_COLUMNS)}, got {text!r}")
+                         f"MEASURE one of {', '.join(ERROR_COLUMNS)}, or standard_error=F at T > 0, got {text!r}")
     return Tolerance(measure, error)
 
 
@@ -90,9 +112,13 @@ class Choice:
     safety: float = DEFAULT_SAFETY
     table: str = ""
     table_sha256: str = ""
+    standard_error: float | None = None   # the predicted standard error of the study's sample mean
+    samples: int | None = None            # the samples that mean is over
 
     def to_dict(self):
-        return {"measure": self.tolerance.measure, "tolerance": self.tolerance.error,
+        relative = {} if self.standard_error is None else {"standard_error_predicted": self.standard_error,
+                                                             "samples": self.samples}
+        return relative | {"measure": self.tolerance.measure, "tolerance": self.tolerance.error,
                 "settings": self.settings, "predicted_error": self.predicted_error,
                 "fallback": self.fallback, "note": self.note, "base": self.base, "ladder": self.ladder,
                 "calibrated_velocities": self.calibrated_velocities,
@@ -149,28 +175,49 @@ class Candidate(NamedTuple):
     settings: dict
     velocities: list         # the calibrated v/c that bracket the scene's
     temperature: float       # the calibrated T/T0 it holds for
+    standard_error: float | None = None   # T > 0: the predicted standard error of the study's mean
+
+    def bound(self, tolerance):
+        """The largest predicted error `tolerance` allows this candidate."""
+        return tolerance.error * self.standard_error if tolerance.relative else tolerance.error
 
 
-def choose(scene, tolerance, table=DEFAULT_TABLE, safety=DEFAULT_SAFETY):
+def choose(scene, tolerance, table=DEFAULT_TABLE, safety=DEFAULT_SAFETY, samples=1):
     """The Choice for `scene` under `tolerance` (a Tolerance or its text): the cheapest candidate
-    whose predicted error is within it, else the paper's settings and why."""
+    whose predicted error is within it, else the paper's settings and why. samples: how many
+    seeds the scene's sample mean is over (a standard_error tolerance needs it)."""
     if not isinstance(tolerance, Tolerance):
         tolerance = parse_tolerance(tolerance)
+    if tolerance.relative and scene.temperature <= 0:
+        raise SceneError(f"--tolerance {tolerance}: a bound relative to the standard error of a sample mean "
+                         "holds at T > 0 only (a T = 0 run has no spread); give an error such as 1e-3")
     rows, digest = _table(str(table))
     common = {"tolerance": tolerance, "safety": safety, "table": str(table), "table_sha256": digest}
-    candidates, reasons = _candidates(scene, rows, ERROR_COLUMNS[tolerance.measure], safety)
+    candidates, reasons = _candidates(scene, rows, tolerance.column, safety, samples)
+    if tolerance.relative:
+        reasons += [f"{c.base} has no sample spread at v/c = {', '.join(f'{v:g}' for v in c.velocities)}"
+                    for c in candidates[:1] if c.standard_error is None]
+        candidates = [c for c in candidates if c.standard_error is not None]
+        common |= {"samples": samples}
     if not candidates:
         note = ("no calibration covers this scene (" + "; ".join(reasons or ["no base for its model"])
                 + "): running at the paper's settings")
         return Choice(settings={}, predicted_error=None, fallback=True, note=note, **common)
-    good = [c for c in candidates if c.predicted_error <= tolerance.error]
+    good = [c for c in candidates if c.predicted_error <= c.bound(tolerance)]
     if not good:
         return _unreachable(scene, tolerance, candidates, common)
     best = min(good, key=lambda c: (c.cost, c.predicted_error))
-    what = "energy excursion" if best.temperature > 0 else "error"
-    note = (f"{_describe(best.settings)}: predicted {tolerance.measure} error {best.predicted_error:.2g} <= "
-            f"{tolerance.error:g} ({safety:g} x the calibrated {what} at v/c = "
-            f"{', '.join(f'{v:g}' for v in best.velocities)}, T/T0 = {best.temperature:g}; base {best.base})")
+    if tolerance.relative:
+        note = (f"{_describe(best.settings)}: predicted bias {best.predicted_error:.2g} <= {tolerance.error:g} x "
+                f"the predicted standard error {best.standard_error:.2g} of a {samples}-sample mean ({safety:g} x "
+                f"the calibrated bias bound at v/c = {', '.join(f'{v:g}' for v in best.velocities)}, "
+                f"T/T0 = {best.temperature:g}; base {best.base})")
+        common |= {"standard_error": best.standard_error}
+    else:
+        what = "bias bound" if best.temperature > 0 else "error"
+        note = (f"{_describe(best.settings)}: predicted {tolerance.measure} error {best.predicted_error:.2g} <= "
+                f"{tolerance.error:g} ({safety:g} x the calibrated {what} at v/c = "
+                f"{', '.join(f'{v:g}' for v in best.velocities)}, T/T0 = {best.temperature:g}; base {best.base})")
     return Choice(settings=best.settings, predicted_error=best.predicted_error, fallback=False, note=note,
                   base=best.base, ladder=best.ladder, calibrated_velocities=best.velocities,
                   calibrated_temperature=best.temperature, **common)
@@ -182,16 +229,19 @@ def _unreachable(scene, tolerance, candidates, common):
     settings, and say so."""
     paper = [c for c in candidates if _is_default(scene.spec, c.settings)]
     best = min(candidates)
+    if tolerance.relative:
+        common = common | {"standard_error": best.standard_error}
     note = (f"no calibrated setting reaches {tolerance} at v/c = {scene.impact_velocity:g}, "
             f"T/T0 = {scene.temperature:g} (the most accurate, {_describe(best.settings)}, is predicted to "
             f"{best.predicted_error:.2g}" + (f"; the paper's to {paper[0].predicted_error:.2g}" if paper else "")
+            + (f"; allowed {best.bound(tolerance):.2g}" if tolerance.relative else "")
             + "): running at the paper's settings")
     return Choice(settings={}, predicted_error=paper[0].predicted_error if paper else None, fallback=True,
                   note=note, base=best.base, calibrated_velocities=best.velocities,
                   calibrated_temperature=best.temperature, **common)
 
 
-def _candidates(scene, rows, error_column, safety):
+def _candidates(scene, rows, error_column, safety, samples=1):
     """(the candidates of the nearest base that covers `scene`, why the other bases offer none)."""
     from .scene import Scene
 
@@ -211,7 +261,7 @@ def _candidates(scene, rows, error_column, safety):
             continue
         if nearest is None or distance < nearest:
             nearest, candidates = distance, []
-        found = _base_candidates(scene, base, tunable, error_column, safety)
+        found = _base_candidates(scene, base, tunable, error_column, safety, samples)
         if isinstance(found, str):
             reasons.append(found)
         else:
@@ -219,7 +269,7 @@ def _candidates(scene, rows, error_column, safety):
     return candidates, reasons
 
 
-def _base_candidates(scene, base, tunable, error_column, safety):
+def _base_candidates(scene, base, tunable, error_column, safety, samples=1):
     """The candidates one covering base offers `scene` (its tunable rows), or why it offers none."""
     if scene.temperature > 0:
         temperatures = sorted({r["temperature"] for r in tunable if r["temperature"] > 0})
@@ -235,7 +285,10 @@ def _base_candidates(scene, base, tunable, error_column, safety):
         return (f"{base} at T/T0 = {calibrated_temperature:g} is calibrated for v/c in "
                 f"[{min(r['impact_velocity'] for r in at):g}, {max(r['impact_velocity'] for r in at):g}]")
     if calibrated_temperature > 0:
-        return _thermal_candidates(scene.spec, base, at, velocities, calibrated_temperature, safety)
+        spread = sample_spread(at, velocities)
+        error = None if spread is None else spread * math.sqrt(scene.temperature / calibrated_temperature) / math.sqrt(samples)
+        return [c._replace(standard_error=error)
+                for c in _thermal_candidates(scene.spec, base, at, velocities, calibrated_temperature, safety)]
     found = []
     for ladder, settings_key in sorted({(r["ladder"], _key(r["settings"])) for r in at}, key=str):
         needed = [r for r in at if r["ladder"] == ladder and _key(r["settings"]) == settings_key
@@ -262,6 +315,19 @@ def bias_bound(rows, order, reference):
     b = sum(x * y / se ** 2 for x, y, se in points) / weight
     chi2 = sum((y - b * x) ** 2 / se ** 2 for x, y, se in points) / (len(points) - 1)
     return b, abs(b) + 2 * max(1.0, math.sqrt(chi2)) / math.sqrt(weight)
+
+
+def sample_spread(rows, velocities):
+    """The sample standard deviation of one COR at the calibrated (T, v): at each of `velocities`
+    the root-mean-square of the finished rows' spreads (every ladder value is a sample set of its
+    own), and of the bracketing velocities the smaller. None where a velocity has none."""
+    spreads = []
+    for v in velocities:
+        found = [r["cor_std"] for r in rows if r["impact_velocity"] == v and r["status"] == "ok" and r["cor_std"]]
+        if not found:
+            return None
+        spreads.append(math.sqrt(sum(s * s for s in found) / len(found)))
+    return min(spreads)
 
 
 def _thermal_candidates(spec, base, rows, velocities, temperature, safety):
@@ -321,15 +387,15 @@ def _base_fields(row):
     return {"model": row["model"], **row.get("base_scene", {})}
 
 
-def apply(scene, tolerance, explicit=(), table=DEFAULT_TABLE, safety=DEFAULT_SAFETY, warn=True):
+def apply(scene, tolerance, explicit=(), table=DEFAULT_TABLE, safety=DEFAULT_SAFETY, warn=True, samples=1):
     """(scene with the chosen settings, Choice). explicit: settings the user set by hand,
-    which --tolerance may not override (SceneError)."""
+    which --tolerance may not override (SceneError); samples: the seeds of the scene's sample mean."""
     rows, _ = _table(str(table))
     tuned = {name for r in rows if r["model"] == scene.model and r["tunable"] for name in r["settings"]}
     clash = sorted(set(explicit) & tuned)
     if clash:
         raise SceneError(f"--tolerance chooses {', '.join(clash)}; do not set it as well")
-    choice = choose(scene, tolerance, table, safety)
+    choice = choose(scene, tolerance, table, safety, samples)
     if choice.fallback and warn:
         print(f"diskimpact: --tolerance {choice.tolerance}: {choice.note}", file=sys.stderr)
     return scene.with_(**choice.settings), choice

@@ -92,14 +92,15 @@ $defs:
   tolerance:
     description: >
       the settings --tolerance chooses from the calibration table: a number (the COR's absolute
-      error) or {measure: error} with measure cor, contact_time or max_force (relative errors); null: the entry's own settings, no tolerance
+      error) or {measure: error} with measure cor, contact_time or max_force (relative errors), or
+      {standard_error: F} at T > 0 (the step's bias at most F times the sample mean's standard error); null: the entry's own settings, no tolerance
     oneOf:
       - {type: "null"}
       - {type: number, exclusiveMinimum: 0, maximum: 1}
       - type: object
         minProperties: 1
         maxProperties: 1
-        propertyNames: {enum: [cor, contact_time, max_force]}
+        propertyNames: {enum: [cor, contact_time, max_force, standard_error]}
         additionalProperties: {type: number, exclusiveMinimum: 0, maximum: 1}
   ladder:
     type: object

@@ -188,3 +188,55 @@ def test_of_two_covering_calibrations_the_nearest_radius_decides(tmp_path):
     assert tolerance.choose(scene(radius=30), "1e-3", table).settings == {"dt": 2.56e-2}
     at_60 = tolerance.choose(scene(radius=60), "1e-3", table)
     assert at_60.settings == {"dt": 1.6e-3} and at_60.base == "A_R40"
+
+
+def _spread_table(tmp_path, spread):
+    """T > 0 rows as the `table` fixture's (bias 1 x (dt^2 - dt_ref^2)), each sample set with this COR spread."""
+    rows = [_row(v, 6.4e-3, 1e-6, 1.0) for v in (0.01, 0.1)]
+    for v in (0.01, 0.1):
+        for dt, cost in ((6.4e-3, 1.5), (2.56e-2, 0.5), (5.12e-2, 0.3)):
+            rows.append(_thermal(v, dt, bias=1.0, se=1e-4, seconds=cost) | {"cor_std": spread})
+    return _write(tmp_path / "spread.csv", rows)
+
+
+def test_a_standard_error_tolerance_reads_a_fraction_in_0_1_and_only_at_finite_temperature(tmp_path):
+    assert tolerance.parse_tolerance("standard_error=0.25") == tolerance.Tolerance("standard_error", 0.25)
+    for bad in ("standard_error=0", "standard_error=1.5", "standard_error=-0.1", "standard_error=x"):
+        with pytest.raises(SceneError, match=r"fraction of the standard error must be in \(0, 1\]"):
+            tolerance.parse_tolerance(bad)
+    with pytest.raises(SceneError, match="T > 0 only"):
+        tolerance.choose(scene(), "standard_error=0.25", _spread_table(tmp_path, 0.01))
+
+
+def test_the_bias_may_be_a_fraction_of_the_predicted_standard_error_of_the_study_mean(tmp_path):
+    """Bound 2 x ~1.05 x dt^2 against F x spread x sqrt(T / T_cal) / sqrt(samples): one sample
+    (standard error 0.01) admits dt = 0.0256 (1.4e-3 <= 2.5e-3), ten samples (0.0032) only 0.0064,
+    and a quarter of the calibrated temperature halves the spread."""
+    table = _spread_table(tmp_path, 0.01)
+    hot = scene(impact_velocity=0.1, temperature=0.03)
+    one = tolerance.choose(hot, "standard_error=0.25", table, samples=1)
+    assert one.settings == {"dt": 2.56e-2} and one.standard_error == pytest.approx(0.01)
+    ten = tolerance.choose(hot, "standard_error=0.25", table, samples=10)
+    assert ten.settings == {"dt": 6.4e-3} and ten.standard_error == pytest.approx(0.01 / 10 ** 0.5)
+    assert ten.predicted_error <= 0.25 * ten.standard_error
+    assert ten.to_dict()["standard_error_predicted"] == ten.standard_error and ten.to_dict()["samples"] == 10
+    cool = tolerance.choose(scene(impact_velocity=0.1, temperature=0.0075), "standard_error=0.25", table)
+    assert cool.standard_error == pytest.approx(0.005) and cool.settings == {"dt": 6.4e-3}
+    # a looser fraction never picks a smaller step
+    assert tolerance.choose(hot, "standard_error=1", table, samples=10).settings["dt"] >= 6.4e-3
+
+
+def test_a_standard_error_tolerance_without_a_calibrated_spread_runs_the_paper_settings(tmp_path):
+    choice = tolerance.choose(scene(impact_velocity=0.1, temperature=0.03), "standard_error=0.25",
+                              _spread_table(tmp_path, None), samples=10)
+    assert choice.fallback and choice.settings == {} and "no sample spread" in choice.note
+
+
+def test_a_sample_group_of_the_sheet_predicts_the_standard_error_of_its_own_mean(tmp_path):
+    from diskimpact.sheet import Row
+
+    row = Row("temperature_sweep", "A_radius20_T0.03_v0.1", {"model": "A", "radius": 20, "temperature": 0.03,
+                                                             "velocity": 0.1}, {"study": "temperature_sweep"},
+              seeds=tuple(range(1, 11)), tolerance="standard_error=0.25")
+    job = row.job(_spread_table(tmp_path, 0.01))
+    assert job["tolerance"]["samples"] == 10 and job["scene"]["dt"] == 6.4e-3
