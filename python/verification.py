@@ -11,8 +11,9 @@ difference is the record's own measure (the COR's absolute difference, or the re
 of the contact time or peak force) and must stay within its tolerance plus the calibrated
 error of the paper's settings there (they are not the truth either). A T > 0 sample is
 chaotic (the paper's time step gives another trajectory), so per study the paired mean
-difference of its reruns must stay within the tolerance plus three standard errors; the
-largest single difference is reported beside it.
+difference of its reruns must stay within the tolerance plus three standard errors (for a
+bound relative to the standard error, standard_error=F, the largest bias a record was promised,
+its predicted_error); the largest single difference is reported beside it.
 """
 
 import argparse
@@ -75,7 +76,7 @@ def paper_error(record):
     if digest != choice.get("calibration_sha256"):
         return 0.0
     spec = models.get(record.model)
-    column = tolerance.ERROR_COLUMNS[choice["measure"]]
+    column = tolerance.parse_tolerance(f"{choice['measure']}={choice['tolerance']!r}").column
     errors = [r[column] for r in rows if r["base"] == choice["base"]
               and r["temperature"] == (choice.get("calibrated_temperature") or 0.0)
               and r["impact_velocity"] in choice.get("calibrated_velocities", [])
@@ -85,7 +86,7 @@ def paper_error(record):
 
 def difference(record, rerun):
     measure = record.tolerance["measure"]
-    if measure == "cor":
+    if measure in ("cor", "standard_error"):  # standard_error bounds the COR's bias
         return record.cor - rerun.cor
     return getattr(record, measure) / getattr(rerun, measure) - 1
 
@@ -124,7 +125,9 @@ def summarise(parts):
     rows = []
     for (study, temperature, measure), members in sorted(groups.items()):
         differences = [r["difference"] for r in members]
-        tolerance = min(r["tolerance"] for r in members)
+        # a bound relative to the standard error promised each record its predicted bias
+        tolerance = (max(r["predicted_error"] for r in members) if measure == "standard_error"
+                     else min(r["tolerance"] for r in members))
         row = {"study": study, "temperature": temperature, "records": total, "checked": len(members),
                "measure": measure, "tolerance": tolerance,
                "largest_difference": max(abs(d) for d in differences),

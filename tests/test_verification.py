@@ -54,3 +54,21 @@ def test_nothing_to_verify_fails_loudly(tmp_path, capsys):
     verification.write_table([part], tmp_path / "v.csv")
     assert verification.check(tmp_path / "v.csv") == 1
     assert "nothing" in capsys.readouterr().err
+
+
+def test_samples_under_a_standard_error_tolerance_are_held_to_the_bias_they_were_promised(tmp_path):
+    """T > 0 samples chosen by standard_error=F: their paired mean difference from the paper-step
+    reruns must stay within the largest predicted bias plus three standard errors."""
+    runs = tmp_path / "runs"
+    folder = runs / "temperature_sweep"
+    folder.mkdir(parents=True)
+    for seed in (1, 2, 3):
+        scene = Scene(model="A", radius=4, impact_velocity=0.1, dt=6.4e-3, temperature=0.02, seed=seed)
+        choice = Choice(tolerance=Tolerance("standard_error", 0.25), settings={"dt": 6.4e-3},
+                        predicted_error=1e-3, fallback=False, note="test", standard_error=4e-3, samples=3)
+        run_impact(scene, folder / f"s{seed}.json", tags={"study": "temperature_sweep"}, tolerance=choice.to_dict())
+    part = tmp_path / "part0.json"
+    verification.run_part(runs, 1.0, 1, 0, 1, part, progress=lambda text: None)
+    (row,) = verification.write_table([part], tmp_path / "verification.csv")
+    assert row["measure"] == "standard_error" and row["tolerance"] == 1e-3 and row["checked"] == 3
+    assert row["bound"] == pytest.approx(1e-3 + 3 * row["standard_error"])
