@@ -13,7 +13,8 @@
     figure5 CRITICAL.csv CRITICAL.json OUT.png
     figure6 RECORD.json OUT.png             (a record with its .npz and .final.data beside it)
     figure7 A_VS_B.csv OUT.png [--summary SUMMARY.json]
-    calibration TABLE.csv OUTDIR            figures 8 and 9 (PNG and PDF), stability.csv, speedup.csv
+    calibration TABLE.csv OUTDIR            figures 8 and 9 (PNG and PDF), stability.csv, speedup.csv,
+                                            paired.csv
     trajectory RECORD.json OUT.csv OUT.json per frame of its dump: triangle strains, kinetic energy
                                             by ring, contact width; OUT.json: the run's extremes
 

@@ -1,6 +1,6 @@
 """Figures 8 (cost against COR error: the Pareto front) and 9 (the stability map) from the
 calibration table (diskimpact.calibration), and the calibration outputs together (write_outputs):
-the figures and analysis.calibration_tables' stability.csv and speedup.csv.
+the figures and analysis.calibration_tables' stability.csv, speedup.csv and paired.csv.
 
 Costs are wall seconds per impact; errors are absolute COR errors (T > 0: of sample means).
 """
@@ -16,8 +16,9 @@ from diskimpact import models, paths
 from diskimpact.calibration import read_table
 from diskimpact.csv_files import write_csv
 
-from .calibration_tables import (ERROR_FLOOR, LEVELS, SPEEDUP_COLUMNS, STABILITY_COLUMNS, has_finished,
-                                 has_stopped, is_paper_row, level_text, speedup_rows, stability_rows)
+from .calibration_tables import (ERROR_FLOOR, LEVELS, PAIRED_COLUMNS, SPEEDUP_COLUMNS, STABILITY_COLUMNS,
+                                 has_finished, has_stopped, is_paper_row, level_text, paired_rows, speedup_rows,
+                                 stability_rows)
 from .figures import STYLE, plt, save
 
 REPRESENTATIVE_VELOCITIES = (0.01, 0.1, 0.3)   # figure 8's T = 0 panels, where present
@@ -35,6 +36,7 @@ def write_outputs(table, outdir):
     outdir.mkdir(parents=True, exist_ok=True)
     write_csv(outdir / "stability.csv", stability_rows(rows), list(STABILITY_COLUMNS))
     write_csv(outdir / "speedup.csv", speedup_rows(rows), list(SPEEDUP_COLUMNS))
+    write_csv(outdir / "paired.csv", paired_rows(rows, table), list(PAIRED_COLUMNS))
     figure_pareto(rows, outdir / "fig8_pareto.png")
     figure_stability(rows, outdir / "fig9_stability.png")
 

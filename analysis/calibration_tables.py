@@ -8,6 +8,13 @@ base, ladder value, T and v), and what a row of it says (finished, within a leve
                     (over the tunable ladders, and over all ladders), the paper settings' cost,
                     and paper / cheapest; an aggregate line per base, T and level (geometric mean
                     of the speed-ups over the velocities that have one)
+    paired.csv      per thermal base, dt ladder, T/T0, v/c and finished step: the standard error
+                    of the paired difference from the reference (same seeds) against the unpaired
+                    one, sqrt(2) x the sample spread / sqrt(samples), and their ratio (<< 1: the
+                    paired trajectories stay correlated; about 1: chaos decorrelates them); a line
+                    per base, ladder, T and v with the median ratio, the bias bound
+                    (tolerance.bias_bound) and the step --tolerance THERMAL_TOLERANCE certifies for
+                    a mean of defaults.SAMPLES_PER_STATE samples
 
 "The paper settings" are a row whose settings all equal the model's defaults (the registry's
 default_dt and knob defaults, with the base scene's own knobs, e.g. modes 1189, taken as given).
@@ -20,7 +27,8 @@ import math
 
 import numpy as np
 
-from diskimpact import models
+from diskimpact import defaults, models, tolerance
+from diskimpact.scene import Scene, SceneError
 
 LEVELS = (1e-3, 1e-5)
 ERROR_FLOOR = 1e-16          # a COR error of 0 (bit-identical to the reference) is drawn here
@@ -186,3 +194,94 @@ def aggregate_speedups(table):
 
 def geometric_mean(values):
     return float(np.exp(np.mean(np.log(values)))) if values else None
+
+
+# ---- paired.csv ------------------------------------------------------------------------------
+
+# The paper profile's T > 0 samples: config.yaml's temperature_sweep, its models' thermal tolerance.
+THERMAL_TOLERANCE = "standard_error=0.25"
+def thermal_dt_rows(rows):
+    """{(base, ladder, T, v): rows} of the time-step ladders at T > 0."""
+    groups = defaultdict(list)
+    for row in rows:
+        if row["temperature"] > 0 and row["knob"] == "dt":
+            groups[(row["base"], row["ladder"], row["temperature"], row["impact_velocity"])].append(row)
+    return groups
+
+
+def ladder_bias(ladder_rows):
+    """(order p, tolerance.bias_bound's (b, upper) or None) of one thermal dt ladder at one (T, v)."""
+    first = ladder_rows[0]
+    order = models.get(first["model"]).convergence_order(first["settings"])
+    fit = tolerance.bias_bound(ladder_rows, order, first["reference"]["dt"]) if order else None
+    return order, fit
+
+
+def _full_settings(row, settings):
+    return tuple(sorted((paper_settings(row) | settings).items()))
+
+
+def thermal_choice(row, table, samples=defaults.SAMPLES_PER_STATE):
+    """tolerance.choose's Choice under THERMAL_TOLERANCE for the scene of `row`'s base at its
+    (T, v) and a mean of `samples`, or None where the base makes no scene of its own."""
+    try:
+        scene = Scene(model=row["model"], **row["base_scene"], temperature=row["temperature"],
+                      impact_velocity=row["impact_velocity"])
+        return tolerance.choose(scene, THERMAL_TOLERANCE, table, samples=samples)
+    except SceneError:
+        return None
+
+
+PAIRED_COLUMNS = ("base", "model", "ladder", "temperature", "impact_velocity", "aggregate", "dt", "finished",
+                  "cor_std", "cor_error_se", "unpaired_se", "ratio", "median_ratio", "order", "bias_slope",
+                  "bias_bound", "chosen_ladder", "chosen_settings", "chosen_predicted_bias",
+                  "chosen_standard_error", "chosen_fallback")
+
+
+def paired_ratio(row):
+    """(unpaired standard error of the difference from the reference, sqrt(2) x cor_std /
+    sqrt(finished); the paired one over it), (None, None) where either is missing or 0."""
+    if not has_finished(row) or not row["cor_std"] or not row["finished"] or row["cor_error_se"] is None:
+        return None, None
+    unpaired = math.sqrt(2) * row["cor_std"] / math.sqrt(row["finished"])
+    return unpaired, row["cor_error_se"] / unpaired
+
+
+def is_reference_step(row):
+    """Whether the row ran the reference's own settings (its difference is 0 by construction)."""
+    return _full_settings(row, row["settings"]) == _full_settings(row, row["reference"])
+
+
+def paired_rows(rows, table):
+    """PAIRED_COLUMNS: per thermal (base, dt ladder, T, v) a line per finished step (but the
+    reference's own), then its aggregate line: the median ratio, the ladder's bias fit (slope b
+    and bound upper, tolerance.bias_bound) and the step tolerance.choose certifies at THERMAL_TOLERANCE
+    for that (T, v) and defaults.SAMPLES_PER_STATE samples (the table at path `table`)."""
+    lines, choices = [], {}
+    for (base, ladder, temperature, velocity), group in sorted(thermal_dt_rows(rows).items()):
+        group.sort(key=lambda r: r["value"])
+        common = {"base": base, "model": group[0]["model"], "ladder": ladder, "temperature": temperature,
+                  "impact_velocity": velocity}
+        ratios = []
+        for row in group:
+            unpaired, ratio_ = paired_ratio(row)
+            if ratio_ is None or is_reference_step(row):
+                continue
+            ratios.append(ratio_)
+            lines.append(common | {"dt": row["value"], "finished": row["finished"], "cor_std": row["cor_std"],
+                                   "cor_error_se": row["cor_error_se"], "unpaired_se": unpaired, "ratio": ratio_})
+        order, fit = ladder_bias(group)
+        key = (base, temperature, velocity)
+        if key not in choices:
+            choices[key] = thermal_choice(group[0], table)
+        choice = choices[key]
+        lines.append(common | {
+            "aggregate": f"median over the {len(ratios)} finished steps but the reference's",
+            "median_ratio": float(np.median(ratios)) if ratios else None, "order": order,
+            "bias_slope": fit and fit[0], "bias_bound": fit and fit[1],
+            "chosen_ladder": choice and choice.ladder,
+            "chosen_settings": choice and json.dumps(choice.settings, sort_keys=True),
+            "chosen_predicted_bias": choice and choice.predicted_error,
+            "chosen_standard_error": choice and choice.standard_error,
+            "chosen_fallback": choice and choice.fallback})
+    return [{column: line.get(column) for column in PAIRED_COLUMNS} for line in lines]

@@ -24,7 +24,7 @@ FIGURES = {1: "fig1_cor_vs_velocity", 2: "fig2_force_vs_compression", 3: "fig3_c
 FIGURE_FORMATS = ("png", "pdf")
 # What `snakemake calibrate` draws and tabulates beside the calibration table.
 CALIBRATION_OUTPUTS = ("fig8_pareto.png", "fig8_pareto.pdf", "fig9_stability.png", "fig9_stability.pdf",
-                       "stability.csv", "speedup.csv")
+                       "stability.csv", "speedup.csv", "paired.csv")
 
 
 def deck(name):

@@ -3,14 +3,17 @@
 import csv
 import json
 import math
+from pathlib import Path
 
 import pytest
+import yaml
 
-from diskimpact import models
+from diskimpact import defaults, models, tolerance
 from diskimpact.analysis import calibration_figures, calibration_tables
 from diskimpact.analysis.__main__ import main
 from diskimpact.csv_files import read_csv
 from diskimpact.calibration import COLUMNS, read_table
+from diskimpact.scene import Scene
 
 
 class ToyModel(models.Model):
@@ -139,3 +142,80 @@ def test_pareto_front_keeps_only_undominated_points():
 
 def test_pareto_panels_pick_representative_velocities_and_one_warm_panel(table):
     assert calibration_figures.pareto_panels(read_table(table)) == [(0.0, 0.1), (0.0, 0.3), (0.05, 0.1)]
+
+
+# ---- paired.csv: model A at T > 0, sample means off by b (dt^2 - dt_ref^2)
+
+def _thermal_row(v, dt, bias, se, std, seconds, temperature=0.03, status="ok", finished=3, reference=0.0032):
+    shift = bias * (dt ** 2 - reference ** 2)
+    row = {"base": "A_R20", "model": "A", "base_scene": json.dumps({"radius": 20}), "ladder": "dt", "knob": "dt",
+           "value": dt, "settings": json.dumps({"dt": dt}), "tunable": True, "temperature": temperature,
+           "impact_velocity": v, "samples": 3, "finished": finished if status == "ok" else 0, "status": status,
+           "cor": 0.5 + shift, "cor_reference": 0.5, "cor_error": abs(shift), "cor_error_se": se, "cor_std": std,
+           "contact_time_error": 1e-3, "max_force_error": 1e-3, "energy_excursion": 1e-4, "wall_seconds": seconds,
+           "work": 1, "work_unit": "point-steps", "steps": 1, "reference": json.dumps({"dt": reference})}
+    if status != "ok":
+        row.update(cor=None, cor_error=None, cor_error_se=None, cor_std=None, wall_seconds=None)
+    return row
+
+
+@pytest.fixture
+def thermal_table(tmp_path):
+    """Two velocities: at 0.002c a resolved bias of 30 dt^2, the paired SE 1e-3 against a spread
+    of 0.1 (0.012 of the unpaired SE); at 0.03c no bias, SE 0.005 against 0.006 (1.0 of it)."""
+    rows = [_thermal_row(0.002, dt, 30.0, 1e-3, 0.1, seconds) for dt, seconds in
+            ((0.0064, 12.0), (0.0128, 6.0), (0.0256, 3.0))]
+    rows.append(_thermal_row(0.002, 0.0512, 30.0, None, None, None, status="unstable"))
+    rows += [_thermal_row(0.03, dt, 0.0, 0.005, 0.006, seconds) for dt, seconds in ((0.0064, 8.0), (0.0128, 4.0))]
+    path = tmp_path / "calibration.csv"
+    with path.open("w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows({k: "" if row.get(k) is None else row[k] for k in COLUMNS} for row in rows)
+    tolerance._table.cache_clear()
+    return path
+
+
+def test_paired_ratio_is_the_paired_standard_error_over_the_unpaired_one():
+    row = {"status": "ok", "finished": 4, "samples": 4, "cor_std": 0.1, "cor_error_se": 0.01}
+    unpaired, ratio = calibration_tables.paired_ratio(row)
+    assert unpaired == pytest.approx(math.sqrt(2) * 0.1 / 2)
+    assert ratio == pytest.approx(0.01 / (math.sqrt(2) * 0.1 / 2))
+    assert calibration_tables.paired_ratio(row | {"cor_std": 0.0}) == (None, None)
+    assert calibration_tables.paired_ratio(row | {"status": "unstable", "finished": 3}) == (None, None)
+
+
+def test_a_step_at_the_references_own_settings_is_told_apart():
+    row = {"model": "B", "base_scene": {"modes": 437}, "knob": "dt", "settings": {"dt": 0.00125},
+           "reference": {"dt": 0.00125, "integrator": "yoshida4"}}    # yoshida4: model B's default
+    assert calibration_tables.is_reference_step(row)
+    assert not calibration_tables.is_reference_step(row | {"settings": {"dt": 0.00125, "integrator": "strang"}})
+
+
+def test_paired_table_gives_each_steps_ratio_and_per_point_the_median_bias_bound_and_choice(thermal_table):
+    rows = read_table(thermal_table)
+    lines = calibration_tables.paired_rows(rows, thermal_table)
+    steps = [(l["impact_velocity"], l["dt"], l["ratio"]) for l in lines if not l["aggregate"]]
+    slow, fast = (se / (math.sqrt(2) * std / math.sqrt(3)) for se, std in ((1e-3, 0.1), (0.005, 0.006)))
+    assert steps == [(0.002, 0.0064, pytest.approx(slow)), (0.002, 0.0128, pytest.approx(slow)),
+                     (0.002, 0.0256, pytest.approx(slow)),
+                     (0.03, 0.0064, pytest.approx(fast)), (0.03, 0.0128, pytest.approx(fast))]
+    summary = {l["impact_velocity"]: l for l in lines if l["aggregate"]}
+    assert summary[0.002]["median_ratio"] == pytest.approx(slow) and summary[0.002]["order"] == 2
+    fit = tolerance.bias_bound([r for r in rows if r["impact_velocity"] == 0.002], 2, 0.0032)
+    assert (summary[0.002]["bias_slope"], summary[0.002]["bias_bound"]) == pytest.approx(fit)
+    for v, line in summary.items():
+        scene = Scene(model="A", radius=20, temperature=0.03, impact_velocity=v)
+        choice = tolerance.choose(scene, calibration_tables.THERMAL_TOLERANCE, thermal_table,
+                                  samples=defaults.SAMPLES_PER_STATE)
+        assert json.loads(line["chosen_settings"]) == choice.settings and line["chosen_fallback"] == choice.fallback
+        assert line["chosen_predicted_bias"] == choice.predicted_error
+
+
+def test_thermal_tolerance_is_the_paper_profiles():
+    config = yaml.safe_load((Path(__file__).resolve().parents[1] / "config.yaml").read_text())
+    sweep = config["profiles"]["paper"]["temperature_sweep"]
+    thermal = {str(tolerance.parse_tolerance(f"{k}={v}")) for entry in sweep["models"]
+               for k, v in entry.get("thermal", {}).get("tolerance", {}).items()}
+    assert thermal == {str(tolerance.parse_tolerance(calibration_tables.THERMAL_TOLERANCE))}
+    assert sweep["samples"] == defaults.SAMPLES_PER_STATE
