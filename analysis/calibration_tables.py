@@ -16,6 +16,10 @@ base, ladder value, T and v), and what a row of it says (finished, within a leve
                     (tolerance.bias_bound) and the step --tolerance THERMAL_TOLERANCE certifies for
                     a mean of defaults.SAMPLES_PER_STATE samples
 
+A thermal point's budget (figure 8's T > 0 panel): each step it could run at (step_options, its
+bias bound and wall seconds), its total error over n samples (total_error: the bound plus
+CONFIDENCE standard errors) and the least rms error a cost buys (least_rms_at_cost).
+
 "The paper settings" are a row whose settings all equal the model's defaults (the registry's
 default_dt and knob defaults, with the base scene's own knobs, e.g. modes 1189, taken as given).
 Costs are wall seconds per impact; errors are absolute COR errors (T > 0: of sample means).
@@ -24,6 +28,7 @@ Costs are wall seconds per impact; errors are absolute COR errors (T > 0: of sam
 from collections import defaultdict
 import json
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -196,10 +201,23 @@ def geometric_mean(values):
     return float(np.exp(np.mean(np.log(values)))) if values else None
 
 
-# ---- paired.csv ------------------------------------------------------------------------------
+# ---- a thermal point: the time step's bias against the samples' spread ----------------------
 
 # The paper profile's T > 0 samples: config.yaml's temperature_sweep, its models' thermal tolerance.
 THERMAL_TOLERANCE = "standard_error=0.25"
+CONFIDENCE = 1.96            # a point's total error: its bias bound + CONFIDENCE standard errors
+
+
+class StepOption(NamedTuple):
+    """A time step a thermal point's samples could run at: its bias bound and its cost."""
+
+    ladder: str
+    settings: dict
+    dt: float
+    bias: float          # bound on the sample mean's COR bias, tolerance.bias_bound's upper x dt^p
+    seconds: float       # wall seconds per impact
+
+
 def thermal_dt_rows(rows):
     """{(base, ladder, T, v): rows} of the time-step ladders at T > 0."""
     groups = defaultdict(list)
@@ -217,8 +235,69 @@ def ladder_bias(ladder_rows):
     return order, fit
 
 
+def step_options(rows, base, temperature, velocity):
+    """([StepOption] of every finished step of `base`'s dt ladders at (T, v), each ladder's
+    reference too where it is a step of that ladder and no row of its own, with the bias bound
+    of that ladder's fit; tolerance.sample_spread there, the spread of one COR, or None)."""
+    here = [r for r in rows if (r["base"], r["temperature"], r["impact_velocity"]) == (base, temperature, velocity)
+            and r["knob"] == "dt"]
+    options, seen = [], {_full_settings(r, r["settings"]) for r in here if has_finished(r)}
+    for ladder in sorted({r["ladder"] for r in here}):
+        mine = [r for r in here if r["ladder"] == ladder]
+        order, fit = ladder_bias(mine)
+        finished = [r for r in mine if r["status"] == "ok" and r["wall_seconds"]]
+        if fit is None or not finished:
+            continue
+        options += [StepOption(ladder, r["settings"], r["value"], fit[1] * r["value"] ** order, r["wall_seconds"])
+                    for r in finished]
+        reference = mine[0]["reference"]
+        if _full_settings(mine[0], reference) not in seen and _on_ladder(mine[0], reference):
+            # not in the table: it costs what tolerance prices it at, the ladder's cost scaled by the step
+            seconds = max(r["wall_seconds"] * r["value"] / reference["dt"] for r in finished)
+            options.append(StepOption(ladder, dict(reference), reference["dt"],
+                                      fit[1] * reference["dt"] ** order, seconds))
+            seen.add(_full_settings(mine[0], reference))
+    return options, tolerance.sample_spread(here, [velocity])
+
+
 def _full_settings(row, settings):
     return tuple(sorted((paper_settings(row) | settings).items()))
+
+
+def _on_ladder(row, settings):
+    """Whether `settings` differ from the row's ladder only in its knob."""
+    full, own = dict(_full_settings(row, settings)), dict(_full_settings(row, row["settings"]))
+    return all(full[name] == own[name] for name in own if name != row["knob"])
+
+
+def total_error(option, spread, samples):
+    """A point's total COR error at `option` over `samples` seeds: its bias bound plus
+    CONFIDENCE standard errors of the mean (spread: of one COR)."""
+    return option.bias + CONFIDENCE * spread / math.sqrt(samples)
+
+
+def rms_error(option, spread, samples):
+    """The root-mean-square error of the mean, sqrt(bias^2 + spread^2 / samples), its bias at the bound."""
+    return math.sqrt(option.bias ** 2 + spread ** 2 / samples)
+
+
+def budget_points(options, spread, sample_counts):
+    """[(cost in core-seconds, total error, option, samples)] of every option and sample count."""
+    return [(n * option.seconds, total_error(option, spread, n), option, n)
+            for option in options for n in sample_counts]
+
+
+def least_rms_at_cost(options, spread, cost):
+    """(option, samples, rms error) of the least rms error a point can have for `cost`
+    core-seconds: at each step the most samples that cost buys (at least one), then the least of
+    bias^2 + spread^2 / samples over the steps. None without options."""
+    best = None
+    for option in options:
+        samples = max(1, math.floor(cost / option.seconds * (1 + 1e-12)))
+        error = rms_error(option, spread, samples)
+        if best is None or error < best[2]:
+            best = (option, samples, error)
+    return best
 
 
 def thermal_choice(row, table, samples=defaults.SAMPLES_PER_STATE):
@@ -231,6 +310,8 @@ def thermal_choice(row, table, samples=defaults.SAMPLES_PER_STATE):
     except SceneError:
         return None
 
+
+# ---- paired.csv ------------------------------------------------------------------------------
 
 PAIRED_COLUMNS = ("base", "model", "ladder", "temperature", "impact_velocity", "aggregate", "dt", "finished",
                   "cor_std", "cor_error_se", "unpaired_se", "ratio", "median_ratio", "order", "bias_slope",

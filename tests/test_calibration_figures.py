@@ -140,11 +140,14 @@ def test_pareto_front_keeps_only_undominated_points():
     assert calibration_figures.pareto_front([]) == []
 
 
-def test_pareto_panels_pick_representative_velocities_and_one_warm_panel(table):
-    assert calibration_figures.pareto_panels(read_table(table)) == [(0.0, 0.1), (0.0, 0.3), (0.05, 0.1)]
+def test_pareto_panels_pick_representative_velocities_and_the_thermal_panel_its_nearest_point(table):
+    rows = read_table(table)
+    assert calibration_figures.pareto_panels(rows) == [(0.0, 0.1), (0.0, 0.3)]
+    assert calibration_figures.thermal_panel(rows) == (0.05, 0.1)
+    assert calibration_figures.thermal_panel([r for r in rows if r["temperature"] == 0]) is None
 
 
-# ---- paired.csv: model A at T > 0, sample means off by b (dt^2 - dt_ref^2)
+# ---- a thermal point's budget and paired.csv: model A at T > 0, sample means off by b (dt^2 - dt_ref^2)
 
 def _thermal_row(v, dt, bias, se, std, seconds, temperature=0.03, status="ok", finished=3, reference=0.0032):
     shift = bias * (dt ** 2 - reference ** 2)
@@ -174,6 +177,47 @@ def thermal_table(tmp_path):
         writer.writerows({k: "" if row.get(k) is None else row[k] for k in COLUMNS} for row in rows)
     tolerance._table.cache_clear()
     return path
+
+
+def test_step_options_bound_each_finished_step_and_price_the_reference_by_its_step(thermal_table):
+    rows = read_table(thermal_table)
+    options, spread = calibration_tables.step_options(rows, "A_R20", 0.03, 0.002)
+    slope, upper = tolerance.bias_bound([r for r in rows if r["impact_velocity"] == 0.002], 2, 0.0032)
+    assert spread == pytest.approx(0.1)
+    assert [(o.dt, o.seconds) for o in options] == [(0.0064, 12.0), (0.0128, 6.0), (0.0256, 3.0),
+                                                    (0.0032, pytest.approx(24.0))]    # 12 s x 0.0064 / 0.0032
+    assert all(o.bias == pytest.approx(upper * o.dt ** 2) for o in options)
+    weight = sum((dt ** 2 - 0.0032 ** 2) ** 2 / 1e-3 ** 2 for dt in (0.0064, 0.0128, 0.0256))
+    assert (slope, upper) == pytest.approx((30.0, 30.0 + 2 / math.sqrt(weight)))   # an exact fit: chi^2 0
+
+
+def test_budget_front_falls_as_cost_grows_and_no_point_beats_it():
+    options = [calibration_tables.StepOption("dt", {"dt": dt}, dt, 30 * dt ** 2, 0.08 / dt)
+               for dt in (0.0032, 0.0064, 0.0128, 0.0192, 0.0256, 0.0384)]
+    points = calibration_tables.budget_points(options, 0.12, calibration_figures.SAMPLE_COUNTS)
+    assert len(points) == len(options) * len(calibration_figures.SAMPLE_COUNTS)
+    assert points[0][:2] == pytest.approx((25.0, 30 * 0.0032 ** 2 + 1.96 * 0.12))
+    front = calibration_figures.pareto_front([(cost, error) for cost, error, _, _ in points])
+    costs, errors = zip(*front)
+    assert all(a < b for a, b in zip(costs, costs[1:])) and all(a > b for a, b in zip(errors, errors[1:]))
+    for cost, error, _, _ in points:      # every point has a front point at most as dear and as wrong
+        assert any(c <= cost and e <= error for c, e in front)
+
+
+def test_least_rms_at_fixed_cost_is_the_step_where_the_bias_is_the_standard_error_over_sqrt_2p():
+    # bias u dt^2, t(dt) = a / dt: at cost C, n = C dt / a and bias^2 + sigma^2 / n is least at
+    # dt^5 = sigma^2 a / (4 u^2 C); u = a = sigma = 1 and C = 25000 put it at dt = 0.1, n = 2500,
+    # where the bias 0.01 is half the standard error 0.02 (1 / sqrt(2 p), p = 2)
+    options = [calibration_tables.StepOption("dt", {"dt": dt}, dt, dt ** 2, 1.0 / dt)
+               for dt in (0.05, 0.07, 0.08, 0.09, 0.1, 0.11, 0.12, 0.15, 0.2)]
+    best, samples, rms = calibration_tables.least_rms_at_cost(options, 1.0, 25000.0)
+    assert (best.dt, samples) == (0.1, 2500)
+    assert rms == pytest.approx(math.sqrt(1e-4 + 4e-4))
+    brute = min((o.bias ** 2 + 1 / n, o.dt) for o in options for n in range(1, 3001) if n * o.seconds <= 25000)
+    assert brute == (pytest.approx(rms ** 2), 0.1)
+    # too little money for one sample at the dearest step: it still gets one
+    best, samples, _ = calibration_tables.least_rms_at_cost(options[:1], 1.0, 1.0)
+    assert samples == 1
 
 
 def test_paired_ratio_is_the_paired_standard_error_over_the_unpaired_one():
@@ -219,3 +263,12 @@ def test_thermal_tolerance_is_the_paper_profiles():
                for k, v in entry.get("thermal", {}).get("tolerance", {}).items()}
     assert thermal == {str(tolerance.parse_tolerance(calibration_tables.THERMAL_TOLERANCE))}
     assert sweep["samples"] == defaults.SAMPLES_PER_STATE
+
+
+@pytest.mark.slow
+def test_figure8_draws_a_thermal_budget_alone(thermal_table, tmp_path):
+    rows = read_table(thermal_table)                 # T > 0 rows only: no T = 0 panel
+    assert calibration_figures.pareto_panels(rows) == []
+    assert calibration_figures.thermal_panel(rows) == (0.03, 0.002)
+    calibration_figures.figure_pareto(rows, tmp_path / "fig8.png", thermal_table)
+    assert (tmp_path / "fig8.png").stat().st_size > 0 and (tmp_path / "fig8.pdf").stat().st_size > 0
