@@ -83,14 +83,16 @@ profiles:
       velocities: [0.03, 0.045, 0.06, 0.075, 0.09, 0.105, 0.12, 0.14, 0.16, 0.18, 0.2, 0.225, 0.25, 0.3]
       low_velocities: [0.002, 0.005, 0.01]
       samples: 10
-      models:                      # `thermal`: the T > 0 samples' own settings; their T = 0 curve keeps 1e-3
-        - {model: A, radius: 20, thermal: {tolerance: {standard_error: 0.25}}}   # see below
-        - {model: L, radius: 20, temperatures: [0.03, 0.05], thermal: {tolerance: {standard_error: 0.25}}}   # A's network, linear springs: can it lose the COR without plasticity?
+      models:
+        - {model: A, radius: 20, thermal: {dt: 3.2e-3, tolerance: null}}   # see below
+        - {model: L, radius: 20, temperatures: [0.03, 0.05]}   # A's network, linear springs: can it lose the COR without plasticity?
         - {model: B, modes: 437, tolerance: 1.0e-4}    # claim 11 quotes B's changes of 4e-4 to 9e-4
-      # At T > 0 a point is the mean of 10 chaotic samples: the step's bias (the calibration's bound,
-      # tolerance.bias_bound, times the safety 2) may be at most 0.25 of the mean's standard error,
-      # predicted from the calibration's spread and checked against the samples
-      # (tables/critical_velocity.json, step_bias_check): it adds at most 3 % to the point's error.
+      # Model A's T > 0 samples keep twice the paper's step: the hot disk is chaotic, so the
+      # calibration bounds the step's bias of a sample mean statistically (3 samples a point),
+      # and at 1e-3 that bound admits no larger step (results/calibration, tolerance.bias_bound;
+      # at 0.002c, T = 0.03 the bias is resolved: 31 +- 15 dt^2, 3e-4 at this step). Next (issue
+      # 20): `thermal: {tolerance: {standard_error: 0.25}}` for A and L, the step's bias bound at
+      # most a quarter of each point's standard error, once the calibration is redone.
       deformed_example: {model: A, radius: 20, temperature: 0.03, velocity: 0.22, seed: 1, tolerance: null}   # the seed's figure 6(a), at the paper's step: a hot disk is chaotic, another step is another disk
     static_contact:                # figure 2's static law, against the seed's 2D Hertz law and Gerl-Zippelius'
       loads: [1.0e-4, 1.0e-2, 9]   # F/(Y R): first, last, count (log-spaced)

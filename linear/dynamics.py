@@ -6,8 +6,9 @@ of contact are model A's deck's (diskimpact.network.start_gap): at T = 0 the low
 at the wall's reach, where its wall energy is eps m v^2 / 2; a thermal disk first runs free for
 FREE_RUN_TIME, its centre of mass then starts where the deepest dip of that run would just touch
 the reach. The contact is over when the centre of mass moves away, the wall energy is back below
-eps m v^2 / 2 and, for a thermal disk, its lowest site is above the reach by that excursion;
-all checked every sample_every steps.
+eps m v^2 / 2 and, for a thermal disk, the centre of mass is 3 sqrt(T) d0 above where it stands
+with its lowest rest site at the reach (where the old start began); all checked every
+sample_every steps.
 """
 
 import math
@@ -15,7 +16,7 @@ import math
 import numpy as np
 
 from ..errors import ContactNotOverError, InstabilityError
-from ..network.start_gap import free_steps, gap_for, wall_reach
+from ..network.start_gap import THERMAL_MARGIN, free_steps, gap_for, wall_reach
 from ..trajectory import DumpWriter, box_around
 from .stiffness import spring_energy, stiffness_matrix
 
@@ -69,7 +70,7 @@ def run(disk, scene, trajectory=None):
         x += shift
         gap = float(x[:, 1].min())
     else:
-        excursion = 0.0
+        excursion, depth = 0.0, 0.0
         gap = gap_for(v, a, v0, scene.gap_tolerance, scene.temperature)
         rest = disk.positions + np.array([0.0, gap - disk.positions[:, 1].min()])
         stiffness = stiffness_matrix(rest, disk.bonds)
@@ -83,6 +84,8 @@ def run(disk, scene, trajectory=None):
     walled = None if scene.wall_sites == "all" else np.flatnonzero(disk.coordination() < 6)
     threshold = scene.gap_tolerance * 0.5 * v * v
     start_height = float(x[:, 1].mean())
+    # a thermal disk's contact is over once its centre is back where the old start put it
+    clear = start_height if not free else reach + depth + THERMAL_MARGIN * math.sqrt(scene.temperature)
 
     def forces(positions):
         spring = -(stiffness @ (positions - rest).ravel()).reshape(n, 2)
@@ -119,8 +122,7 @@ def run(disk, scene, trajectory=None):
                                    f"{scene.energy_drift_bound:g} at step {step}: the run went unstable")
         if ymin <= 0:
             raise InstabilityError(f"model L, v = {v} c: a site reached the wall at step {step}")
-        if vcm > 0 and wall_energy < threshold and (scene.temperature <= 0 or _away(free, ymin, reach + excursion,
-                                                                                    ycm, start_height)):
+        if vcm > 0 and wall_energy < threshold and (scene.temperature <= 0 or ycm >= clear):
             over = True
             break
     if dump is not None:
@@ -158,12 +160,6 @@ def _free_run(rest, stiffness, velocity, dt, every, steps):
         if step % every == 0:
             deepest = max(deepest, depth(x))
     return x, velocity, deepest - rest_depth
-
-
-def _away(free, ymin, clear, ycm, start_height):
-    """Whether a thermal disk moving away is out of the wall's reach: its lowest site above `clear`
-    (the reach plus the free run's excursion), or without a free run its centre back at its start."""
-    return ymin >= clear if free else ycm >= start_height
 
 
 class _Frames:

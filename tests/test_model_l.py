@@ -14,7 +14,7 @@ from diskimpact.linear import dynamics
 from diskimpact.linear.dynamics import thermal_velocities
 from diskimpact.linear.stiffness import stiffness_matrix
 from diskimpact.models import SceneError
-from diskimpact.network.start_gap import free_steps
+from diskimpact.network.start_gap import THERMAL_MARGIN, free_steps
 from diskimpact.record import load_record
 from diskimpact.scene import Scene
 
@@ -74,9 +74,9 @@ def test_thermal_start_is_model_a_protocol():
     assert not np.allclose(velocities, thermal_velocities(disk.positions, 0.03, seed=8))
 
 
-def test_same_seed_same_record_and_a_thermal_run_starts_and_ends_clear_of_the_reach():
+def test_same_seed_same_record_and_a_thermal_run_starts_clear_of_the_reach_and_ends_where_the_old_start_began():
     """The free run's deepest dip, put at the wall's reach, leaves the lowest site above it; the
-    run ends once the lowest site is the same excursion above the reach again, moving away."""
+    run ends once the centre is 3 sqrt(T) above its height with the lowest rest site at the reach."""
     first = run_impact(scene(temperature=0.01, seed=3, impact_velocity=0.1))
     again = run_impact(scene(temperature=0.01, seed=3, impact_velocity=0.1))
     other = run_impact(scene(temperature=0.01, seed=4, impact_velocity=0.1))
@@ -87,7 +87,9 @@ def test_same_seed_same_record_and_a_thermal_run_starts_and_ends_clear_of_the_re
     assert settings["gap"] >= settings["reach"] > 0 and settings["excursion"] > 0
     result, series, _ = dynamics.run(build_disk(5), scene(temperature=0.01, seed=3, impact_velocity=0.1))
     assert result["cor"] == first.cor and result["excursion"] == settings["excursion"]
-    assert series["ymin"][-1] >= settings["reach"] + settings["excursion"] and series["vcm"][-1] > 0
+    rest = build_disk(5).positions[:, 1]
+    clear = settings["reach"] + rest.mean() - rest.min() + THERMAL_MARGIN * 0.01 ** 0.5
+    assert series["ycm"][-1] >= clear and series["vcm"][-1] > 0
 
 
 def test_a_thermal_start_that_outlasts_max_steps_is_refused():

@@ -152,8 +152,8 @@ def _impact_result(scene, disk, result, series, positions, lammps_version):
     if scene.temperature > 0:
         start = {"reach": result["reach"], "excursion": result["excursion"], "free_steps": result["free_steps"],
                  "free_time": result["free_steps"] * scene.dt,
-                 "contact_over": "v_cm > 0, wall energy below its start level, lowest site above the reach "
-                                 "by the free run's excursion"}
+                 "contact_over": "v_cm > 0, wall energy below its start level, centre of mass 3 sqrt(T) d0 above "
+                                 "its height with the lowest rest site at the reach"}
         start_units = {"reach": "d0", "excursion": "d0", "free_steps": "steps", "free_time": "sqrt(m / kappa)"}
     else:
         start = {"gap_formula": gap_for(scene.impact_velocity, scene.wall_decay, scene.wall_strength,

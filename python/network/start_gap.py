@@ -5,10 +5,13 @@ V0 exp(-a y) is `tolerance` m v^2 / 2 (gap_for). A thermal disk first runs free,
 wall and without flight, for FREE_RUN_TIME: its kinetic temperature settles near T/2 within
 about 5 sqrt(m/kappa) (R = 20, T/T0 = 0.01-0.05, benchmarks/thermal_start.py), and the deepest
 dip of its lowest site below the rest lattice in that time is its excursion. Its centre of mass
-then starts where that dip would just touch the reach, and its contact is over once its lowest
-site is out of the reach by the excursion again and it moves away. THERMAL_MARGIN is the start
-this replaced (sites at rest, the lowest 3 sqrt(T) above the reach, over when the centre of mass
-is back at its start height); the deck keeps it as `-var thermalise 0` for comparison.
+then starts where that dip would just touch the reach. Its contact is over, as before, once it
+moves away with its centre THERMAL_MARGIN sqrt(T) above where it stands with its lowest rest site
+at the reach: the start height of the start this replaced (sites at rest, the lowest 3 sqrt(T)
+above the reach), which the deck keeps as `-var thermalise 0` for comparison. Ending once the
+lowest site is the free run's excursion above the reach again is too soon: a slow hot disk is
+still kicked by its rim's dips, and at 0.002c (R = 20, T/T0 = 0.03) the mean COR fell from 1.04
+to 0.36 (results/bench/thermal_start_excursion_end.json).
 """
 
 import math
