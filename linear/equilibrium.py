@@ -14,18 +14,17 @@ u_x of two sites on it removes both.
 
 K does not change with the load, only the few sites within the wall's reach do: K plus a
 unit spring under each bottom-row site (A, positive definite) is factored once per disk
-(ContactSolver), and each Newton step is an A-solve corrected on the contact coordinates
-(Woodbury), their columns of A^-1 kept across steps and loads.
+(diskimpact.network.pressing.ContactSolver, which model A's static law shares), and each
+Newton step is an A-solve corrected on the contact coordinates (Woodbury), their columns of
+A^-1 kept across steps and loads.
 """
 
 import math
 
 import numpy as np
-from scipy import sparse
-from scipy.sparse.linalg import splu
 
+from ..network.pressing import contact_solver
 from .dynamics import WALL_CUTOFF
-from .stiffness import stiffness_matrix
 
 STEP_TOLERANCE = 1e-9   # d0: converged when a Newton step moves no site further (h is 1e-2 to 1 d0)
 MAX_ITERATIONS = 50
@@ -41,15 +40,6 @@ def _wall_terms(y, decay, strength):
     boltzmann = np.where(near, strength * np.exp(-decay * np.minimum(y, WALL_CUTOFF)), 0.0)
     energy = float(np.sum(np.where(near, boltzmann - strength * math.exp(-decay * WALL_CUTOFF), 0.0)))
     return energy, -decay * boltzmann, decay * decay * boltzmann
-
-
-def axis_sites(positions):
-    """Two sites on the mirror axis x = 0, as far apart as the disk allows (lowest and highest)."""
-    on_axis = np.flatnonzero(np.abs(positions[:, 0]) < 1e-9)
-    if on_axis.size < 2:
-        raise ValueError("the static solve needs a disk that is mirror-symmetric about x = 0 (lattice angle 0 or 30)")
-    heights = positions[on_axis, 1]
-    return on_axis[np.argmin(heights)], on_axis[np.argmax(heights)]
 
 
 def press(disk, force, wall_decay, wall_strength):
@@ -71,7 +61,7 @@ def press(disk, force, wall_decay, wall_strength):
     if not 0 < start < WALL_CUTOFF:
         raise ValueError(f"load {force:g} kappa d0 is outside the wall's range (start height {start:g} d0)")
     rest = disk.positions + np.array([0.0, start - lowest])
-    solver = _solver(disk)
+    solver = contact_solver(disk)
     stiffness, free = solver.stiffness, solver.free
     u = np.zeros(2 * n)
 
@@ -104,64 +94,6 @@ def press(disk, force, wall_decay, wall_strength):
     positions = rest + u.reshape(n, 2)
     return summarise(disk, positions, wall_decay, wall_strength) | {
         "iterations": iteration, "residual": residual}
-
-
-class ContactSolver:
-    """Solves (K + diag(curvature on the y-coordinates)) s = r on the free coordinates of one
-    disk: A = K + 1 on each bottom-row y-coordinate is factored once (sparse LU), and the
-    difference from the wall's curvature, nonzero on the few coordinates within its reach and
-    the bottom row, is a low-rank correction (Woodbury): s = z - W (I + E W_S)^-1 E z_S, with
-    z = A^-1 r, W = A^-1 P the columns of those coordinates (kept) and E the difference."""
-
-    def __init__(self, disk):
-        n = disk.n_points
-        self.stiffness = stiffness_matrix(disk.positions, disk.bonds)   # the same at every height
-        pinned = 2 * np.array(axis_sites(disk.positions))                # their x-coordinates
-        self.free = np.setdiff1d(np.arange(2 * n), pinned)
-        where = np.full(2 * n, -1)
-        where[self.free] = np.arange(self.free.size)
-        self.y_index = where[1::2]                                       # site -> its y in the free vector
-        lowest = disk.positions[:, 1].min()
-        self.spring = np.zeros(n)
-        self.spring[disk.positions[:, 1] < lowest + 1e-9] = 1.0          # kappa / d0^2 under the bottom row
-        springs = np.zeros(2 * n)
-        springs[1::2] = self.spring
-        matrix = (self.stiffness + sparse.diags(springs)).tocsr()[self.free][:, self.free]
-        self.factor = splu(matrix.tocsc())
-        self.columns = {}
-
-    def _column(self, index):
-        if index not in self.columns:
-            unit = np.zeros(self.free.size)
-            unit[index] = 1.0
-            self.columns[index] = self.factor.solve(unit)
-        return self.columns[index]
-
-    def solve(self, curvature, rhs):
-        """s of (K + diag(curvature) on the sites' y) s = rhs, on the free coordinates."""
-        difference = curvature - self.spring
-        sites = np.flatnonzero(difference != 0)
-        z = self.factor.solve(rhs)
-        if sites.size == 0:
-            return z
-        coordinates = self.y_index[sites]
-        w = np.column_stack([self._column(i) for i in coordinates])
-        e = difference[sites]
-        inner = np.eye(sites.size) + e[:, None] * w[coordinates]
-        return z - w @ np.linalg.solve(inner, e * z[coordinates])
-
-
-_SOLVERS = {}
-
-
-def _solver(disk):
-    """The ContactSolver of `disk`, kept for the next load of the same disk (the last two disks)."""
-    key = (disk.n_points, hash(disk.positions.tobytes()), hash(disk.bonds.tobytes()))
-    if key not in _SOLVERS:
-        if len(_SOLVERS) >= 2:
-            _SOLVERS.pop(next(iter(_SOLVERS)))
-        _SOLVERS[key] = ContactSolver(disk)
-    return _SOLVERS[key]
 
 
 def summarise(disk, positions, wall_decay, wall_strength):
