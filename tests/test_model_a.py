@@ -148,12 +148,11 @@ def test_thermal_contact_ends_only_back_at_the_start_height(small_scene, tmp_pat
 
 
 def test_the_static_minimiser_converges_on_a_small_disk_where_conjugate_gradients_stall(tmp_path):
-    """R = 5 at F/(YR) = 1e-3: the deck's cg stops at the energy's round-off with a force norm
-    25x its tolerance; the force-only line search that follows reaches it, on the same
-    equilibrium as a load 5e-7 away that cg relaxes by itself."""
+    """R = 5 at F/(YR) = 1e-3 from rest: the deck's cg stops at the energy's round-off with a
+    force norm 25x its tolerance; the force-only line search that follows reaches it, on the
+    same equilibrium as a load 5e-7 away that cg relaxes by itself."""
     from diskimpact import units
     from diskimpact.model_a.minimize import press_disk
-    from diskimpact.network.lattice import build_disk
 
     disk = build_disk(5)
     results = {}
@@ -161,8 +160,50 @@ def test_the_static_minimiser_converges_on_a_small_disk_where_conjugate_gradient
         force = load * units.LATTICE_YOUNG * disk.radius
         scratch = tmp_path / f"{load!r}"
         scratch.mkdir()
-        positions, h, _, _, wall_force = press_disk(disk, force, 100.0, 50.0, scratch)
+        positions, h, _, _, wall_force = press_disk(disk, force, 100.0, 50.0, scratch, start="rest")
         assert wall_force == pytest.approx(force, rel=1e-8)
         results[load] = h
     stalled, relaxed = results.values()
     assert stalled == pytest.approx(relaxed, rel=1e-5)
+
+
+def _pressed(disk, load, scratch, start):
+    """press_disk at F/(YR) = load: (h, iterations, wall force / F - 1)."""
+    from diskimpact import units
+    from diskimpact.model_a.minimize import press_disk
+
+    force = load * units.LATTICE_YOUNG * disk.radius
+    scratch.mkdir()
+    _, h, iterations, _, wall_force = press_disk(disk, force, 100.0, 50.0, scratch, start=start)
+    return h, iterations, wall_force / force - 1
+
+
+@pytest.mark.parametrize("angle", [0, 30])
+def test_newton_start_finds_the_equilibrium_minimize_finds_from_rest(tmp_path, angle):
+    """R = 8, the paper's end loads: Newton's steps with the linearised network, then minimize,
+    give the h of minimize alone to its own convergence (a force norm of 1e-9 F moves h by
+    about 5e-9), in a few dozen iterations instead of hundreds (angle 30: one bottom site)."""
+    disk = build_disk(8, angle)
+    for load in (1e-4, 1e-2):
+        rest, newton = (_pressed(disk, load, tmp_path / f"{start}{load}", start) for start in ("rest", "newton"))
+        assert newton[0] == pytest.approx(rest[0], rel=2e-8)
+        assert newton[1] <= 20 < rest[1]
+        assert abs(newton[2]) < 1e-8
+
+
+def test_a_newton_start_short_of_the_tolerance_is_not_taken(tmp_path, monkeypatch):
+    """One Newton step (R = 6 at F/(YR) = 1e-3) leaves the force above the deck's tolerance:
+    minimize relaxes from rest, to the same equilibrium, counting the step."""
+    from diskimpact.model_a import minimize
+
+    disk = build_disk(6)
+    rest = _pressed(disk, 1e-3, tmp_path / "rest", "rest")
+    monkeypatch.setattr(minimize, "MAX_NEWTON_STEPS", 1)
+    short = _pressed(disk, 1e-3, tmp_path / "short", "newton")
+    assert short[0] == rest[0] and short[1] == rest[1] + 1
+
+
+def test_a_disk_not_mirror_symmetric_is_relaxed_from_rest(tmp_path):
+    """Lattice angle 15: ContactSolver's pinned axis does not exist; the rest start, unchanged."""
+    disk = build_disk(6, 15)
+    assert _pressed(disk, 1e-3, tmp_path / "rest", "rest") == _pressed(disk, 1e-3, tmp_path / "newton", "newton")

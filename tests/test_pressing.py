@@ -6,7 +6,7 @@ from scipy import sparse
 from scipy.sparse.linalg import spsolve
 
 from diskimpact.network.lattice import build_disk
-from diskimpact.network.pressing import ContactSolver
+from diskimpact.network.pressing import ContactSolver, mirror_symmetric
 
 
 def test_the_factored_contact_solve_is_the_direct_solve_of_the_hessian():
@@ -22,3 +22,8 @@ def test_the_factored_contact_solve_is_the_direct_solve_of_the_hessian():
         full = solver.stiffness + sparse.diags(np.ravel(np.column_stack((np.zeros(disk.n_points), curvature))))
         direct = spsolve(full.tocsr()[solver.free][:, solver.free].tocsc(), rhs)
         assert np.allclose(solver.solve(curvature, rhs), direct, rtol=1e-9, atol=1e-12 * np.abs(direct).max())
+
+
+def test_the_disk_is_its_own_mirror_image_where_a_bond_or_its_normal_is_vertical():
+    assert [mirror_symmetric(build_disk(8, angle).positions) for angle in (0, 15, 30, 45, 90)] == [
+        True, False, True, False, True]

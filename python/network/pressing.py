@@ -19,12 +19,19 @@ import tempfile
 import numpy as np
 from scipy import sparse
 from scipy.sparse.linalg import splu
+from scipy.spatial import cKDTree
 
 from .. import defaults, units
 from .lattice import build_disk
 from .springs import stiffness_matrix
 
 CONTACT_SHARE = 1e-3  # a site is in contact while it carries this share of the largest site's wall force
+
+
+def mirror_symmetric(positions):
+    """Whether the sites (N, 2) are their own mirror image about x = 0 (to 1e-6 d0)."""
+    distance, _ = cKDTree(positions).query(positions * np.array([-1.0, 1.0]))
+    return bool(distance.max() < 1e-6)
 
 
 def axis_sites(positions):
