@@ -11,7 +11,8 @@ A Newton step solves the network's stiffness K plus the wall's curvature: K plus
 under each bottom-row site (positive definite) is factored once per disk (ContactSolver), and
 a solve with the wall's curvature is that factor corrected on the coordinates within the
 wall's reach (Woodbury). Model L's equilibrium (diskimpact.linear.equilibrium) is Newton's
-method with it.
+method with it; model A's (diskimpact.model_a.minimize) takes Newton steps with it on its
+nonlinear springs' forces, and LAMMPS minimize finishes.
 """
 
 import tempfile
