@@ -8,6 +8,17 @@ base, ladder value, T and v), and what a row of it says (finished, within a leve
                     (over the tunable ladders, and over all ladders), the paper settings' cost,
                     and paper / cheapest; an aggregate line per base, T and level (geometric mean
                     of the speed-ups over the velocities that have one)
+    paired.csv      per thermal base, dt ladder, T/T0, v/c and finished step: the standard error
+                    of the paired difference from the reference (same seeds) against the unpaired
+                    one, sqrt(2) x the sample spread / sqrt(samples), and their ratio (<< 1: the
+                    paired trajectories stay correlated; about 1: chaos decorrelates them); a line
+                    per base, ladder, T and v with the median ratio, the bias bound
+                    (tolerance.bias_bound) and the step --tolerance THERMAL_TOLERANCE certifies for
+                    a mean of defaults.SAMPLES_PER_STATE samples
+
+A thermal point's budget (figure 8's T > 0 panel): each step it could run at (step_options, its
+bias bound and wall seconds), its total error over n samples (total_error: the bound plus
+CONFIDENCE standard errors) and the least rms error a cost buys (least_rms_at_cost).
 
 "The paper settings" are a row whose settings all equal the model's defaults (the registry's
 default_dt and knob defaults, with the base scene's own knobs, e.g. modes 1189, taken as given).
@@ -17,10 +28,12 @@ Costs are wall seconds per impact; errors are absolute COR errors (T > 0: of sam
 from collections import defaultdict
 import json
 import math
+from typing import NamedTuple
 
 import numpy as np
 
-from diskimpact import models
+from diskimpact import defaults, models, tolerance
+from diskimpact.scene import Scene, SceneError
 
 LEVELS = (1e-3, 1e-5)
 ERROR_FLOOR = 1e-16          # a COR error of 0 (bit-identical to the reference) is drawn here
@@ -186,3 +199,170 @@ def aggregate_speedups(table):
 
 def geometric_mean(values):
     return float(np.exp(np.mean(np.log(values)))) if values else None
+
+
+# ---- a thermal point: the time step's bias against the samples' spread ----------------------
+
+# The paper profile's T > 0 samples: config.yaml's temperature_sweep, its models' thermal tolerance.
+THERMAL_TOLERANCE = "standard_error=0.25"
+CONFIDENCE = 1.96            # a point's total error: its bias bound + CONFIDENCE standard errors
+
+
+class StepOption(NamedTuple):
+    """A time step a thermal point's samples could run at: its bias bound and its cost."""
+
+    ladder: str
+    settings: dict
+    dt: float
+    bias: float          # bound on the sample mean's COR bias, tolerance.bias_bound's upper x dt^p
+    seconds: float       # wall seconds per impact
+
+
+def thermal_dt_rows(rows):
+    """{(base, ladder, T, v): rows} of the time-step ladders at T > 0."""
+    groups = defaultdict(list)
+    for row in rows:
+        if row["temperature"] > 0 and row["knob"] == "dt":
+            groups[(row["base"], row["ladder"], row["temperature"], row["impact_velocity"])].append(row)
+    return groups
+
+
+def ladder_bias(ladder_rows):
+    """(order p, tolerance.bias_bound's (b, upper) or None) of one thermal dt ladder at one (T, v)."""
+    first = ladder_rows[0]
+    order = models.get(first["model"]).convergence_order(first["settings"])
+    fit = tolerance.bias_bound(ladder_rows, order, first["reference"]["dt"]) if order else None
+    return order, fit
+
+
+def step_options(rows, base, temperature, velocity):
+    """([StepOption] of every finished step of `base`'s dt ladders at (T, v), each ladder's
+    reference too where it is a step of that ladder and no row of its own, with the bias bound
+    of that ladder's fit; tolerance.sample_spread there, the spread of one COR, or None)."""
+    here = [r for r in rows if (r["base"], r["temperature"], r["impact_velocity"]) == (base, temperature, velocity)
+            and r["knob"] == "dt"]
+    options, seen = [], {_full_settings(r, r["settings"]) for r in here if has_finished(r)}
+    for ladder in sorted({r["ladder"] for r in here}):
+        mine = [r for r in here if r["ladder"] == ladder]
+        order, fit = ladder_bias(mine)
+        finished = [r for r in mine if r["status"] == "ok" and r["wall_seconds"]]
+        if fit is None or not finished:
+            continue
+        options += [StepOption(ladder, r["settings"], r["value"], fit[1] * r["value"] ** order, r["wall_seconds"])
+                    for r in finished]
+        reference = mine[0]["reference"]
+        if _full_settings(mine[0], reference) not in seen and _on_ladder(mine[0], reference):
+            # not in the table: it costs what tolerance prices it at, the ladder's cost scaled by the step
+            seconds = max(r["wall_seconds"] * r["value"] / reference["dt"] for r in finished)
+            options.append(StepOption(ladder, dict(reference), reference["dt"],
+                                      fit[1] * reference["dt"] ** order, seconds))
+            seen.add(_full_settings(mine[0], reference))
+    return options, tolerance.sample_spread(here, [velocity])
+
+
+def _full_settings(row, settings):
+    return tuple(sorted((paper_settings(row) | settings).items()))
+
+
+def _on_ladder(row, settings):
+    """Whether `settings` differ from the row's ladder only in its knob."""
+    full, own = dict(_full_settings(row, settings)), dict(_full_settings(row, row["settings"]))
+    return all(full[name] == own[name] for name in own if name != row["knob"])
+
+
+def total_error(option, spread, samples):
+    """A point's total COR error at `option` over `samples` seeds: its bias bound plus
+    CONFIDENCE standard errors of the mean (spread: of one COR)."""
+    return option.bias + CONFIDENCE * spread / math.sqrt(samples)
+
+
+def rms_error(option, spread, samples):
+    """The root-mean-square error of the mean, sqrt(bias^2 + spread^2 / samples), its bias at the bound."""
+    return math.sqrt(option.bias ** 2 + spread ** 2 / samples)
+
+
+def budget_points(options, spread, sample_counts):
+    """[(cost in core-seconds, total error, option, samples)] of every option and sample count."""
+    return [(n * option.seconds, total_error(option, spread, n), option, n)
+            for option in options for n in sample_counts]
+
+
+def least_rms_at_cost(options, spread, cost):
+    """(option, samples, rms error) of the least rms error a point can have for `cost`
+    core-seconds: at each step the most samples that cost buys (at least one), then the least of
+    bias^2 + spread^2 / samples over the steps. None without options."""
+    best = None
+    for option in options:
+        samples = max(1, math.floor(cost / option.seconds * (1 + 1e-12)))
+        error = rms_error(option, spread, samples)
+        if best is None or error < best[2]:
+            best = (option, samples, error)
+    return best
+
+
+def thermal_choice(row, table, samples=defaults.SAMPLES_PER_STATE):
+    """tolerance.choose's Choice under THERMAL_TOLERANCE for the scene of `row`'s base at its
+    (T, v) and a mean of `samples`, or None where the base makes no scene of its own."""
+    try:
+        scene = Scene(model=row["model"], **row["base_scene"], temperature=row["temperature"],
+                      impact_velocity=row["impact_velocity"])
+        return tolerance.choose(scene, THERMAL_TOLERANCE, table, samples=samples)
+    except SceneError:
+        return None
+
+
+# ---- paired.csv ------------------------------------------------------------------------------
+
+PAIRED_COLUMNS = ("base", "model", "ladder", "temperature", "impact_velocity", "aggregate", "dt", "finished",
+                  "cor_std", "cor_error_se", "unpaired_se", "ratio", "median_ratio", "order", "bias_slope",
+                  "bias_bound", "chosen_ladder", "chosen_settings", "chosen_predicted_bias",
+                  "chosen_standard_error", "chosen_fallback")
+
+
+def paired_ratio(row):
+    """(unpaired standard error of the difference from the reference, sqrt(2) x cor_std /
+    sqrt(finished); the paired one over it), (None, None) where either is missing or 0."""
+    if not has_finished(row) or not row["cor_std"] or not row["finished"] or row["cor_error_se"] is None:
+        return None, None
+    unpaired = math.sqrt(2) * row["cor_std"] / math.sqrt(row["finished"])
+    return unpaired, row["cor_error_se"] / unpaired
+
+
+def is_reference_step(row):
+    """Whether the row ran the reference's own settings (its difference is 0 by construction)."""
+    return _full_settings(row, row["settings"]) == _full_settings(row, row["reference"])
+
+
+def paired_rows(rows, table):
+    """PAIRED_COLUMNS: per thermal (base, dt ladder, T, v) a line per finished step (but the
+    reference's own), then its aggregate line: the median ratio, the ladder's bias fit (slope b
+    and bound upper, tolerance.bias_bound) and the step tolerance.choose certifies at THERMAL_TOLERANCE
+    for that (T, v) and defaults.SAMPLES_PER_STATE samples (the table at path `table`)."""
+    lines, choices = [], {}
+    for (base, ladder, temperature, velocity), group in sorted(thermal_dt_rows(rows).items()):
+        group.sort(key=lambda r: r["value"])
+        common = {"base": base, "model": group[0]["model"], "ladder": ladder, "temperature": temperature,
+                  "impact_velocity": velocity}
+        ratios = []
+        for row in group:
+            unpaired, ratio_ = paired_ratio(row)
+            if ratio_ is None or is_reference_step(row):
+                continue
+            ratios.append(ratio_)
+            lines.append(common | {"dt": row["value"], "finished": row["finished"], "cor_std": row["cor_std"],
+                                   "cor_error_se": row["cor_error_se"], "unpaired_se": unpaired, "ratio": ratio_})
+        order, fit = ladder_bias(group)
+        key = (base, temperature, velocity)
+        if key not in choices:
+            choices[key] = thermal_choice(group[0], table)
+        choice = choices[key]
+        lines.append(common | {
+            "aggregate": f"median over the {len(ratios)} finished steps but the reference's",
+            "median_ratio": float(np.median(ratios)) if ratios else None, "order": order,
+            "bias_slope": fit and fit[0], "bias_bound": fit and fit[1],
+            "chosen_ladder": choice and choice.ladder,
+            "chosen_settings": choice and json.dumps(choice.settings, sort_keys=True),
+            "chosen_predicted_bias": choice and choice.predicted_error,
+            "chosen_standard_error": choice and choice.standard_error,
+            "chosen_fallback": choice and choice.fallback})
+    return [{column: line.get(column) for column in PAIRED_COLUMNS} for line in lines]
