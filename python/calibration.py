@@ -279,6 +279,7 @@ LOWER_BOUNDS = {"temperature": 0, "samples": 1, "finished": 0, "cor_error": 0, "
 POSITIVE_COLUMNS = ("impact_velocity",)
 INTEGER_COLUMNS = ("samples", "finished")
 JSON_COLUMNS = ("settings", "reference", "base_scene")
+_NUMBER_COLUMNS, _JSON_COLUMNS = frozenset(NUMBER_COLUMNS), frozenset(JSON_COLUMNS)  # asked of every cell
 STATUSES = ("ok", "unstable", "not_over", "reference_failed")
 TUNABLE = {"True": True, "False": False}
 
@@ -313,7 +314,8 @@ def read_table_and_sha256(path):
         if missing:
             raise CalibrationTableError(f"{path}: line 1: no column {missing[0]}"
                                         + (f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""))
-        rows = [_checked_row(path, reader.line_num, raw) for raw in reader]
+        objects = {}  # the JSON cells' texts, parsed once each: a table repeats a few hundred of them
+        rows = [_checked_row(path, reader.line_num, raw, objects) for raw in reader]
     except csv.Error as error:
         raise CalibrationTableError(f"{path}: line {reader.line_num}: not CSV ({error})") from None
     if not rows:
@@ -321,8 +323,9 @@ def read_table_and_sha256(path):
     return rows, hashlib.sha256(data).hexdigest()
 
 
-def _checked_row(path, line, raw):
-    """The row `raw` of the table with its cells as values; CalibrationTableError naming the cell."""
+def _checked_row(path, line, raw, objects):
+    """The row `raw` of the table with its cells as values; CalibrationTableError naming the cell.
+    objects: {text: its _json_object} of the JSON cells read so far (each row gets its own copy)."""
     def bad(column, what):
         return CalibrationTableError(f"{path}: line {line}, {column}: {what}")
 
@@ -330,14 +333,16 @@ def _checked_row(path, line, raw):
         raise bad("cells", "not one cell per column")
     row = {}
     for key, text in raw.items():
-        if key in NUMBER_COLUMNS:
+        if key in _NUMBER_COLUMNS:
             row[key] = None if text == "" else _number(text)
         elif key == "tunable":
             row[key] = TUNABLE.get(text)
-        elif key in JSON_COLUMNS:
-            row[key] = _json_object(text)
-            if row[key] is None:
+        elif key in _JSON_COLUMNS:
+            if text not in objects:
+                objects[text] = _json_object(text)
+            if objects[text] is None:
                 raise bad(key, f"{text[:30]!r} is not a JSON object of numbers, texts, true/false and null")
+            row[key] = dict(objects[text])  # flat (values are scalars): a copy is the row's own
         else:
             row[key] = text
     for column in REQUIRED_COLUMNS:
@@ -363,7 +368,9 @@ def _checked_row(path, line, raw):
 
 
 def _number(text):
-    for kind in (int, float):
+    """int, else float, else the text itself (int never reads a '.' or an exponent: not tried then)."""
+    kinds = (float,) if "." in text or "e" in text or "E" in text else (int, float)
+    for kind in kinds:
         try:
             return kind(text)
         except ValueError:
