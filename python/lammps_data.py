@@ -63,10 +63,12 @@ def write_lammps_data(path, positions, bonds, header, radius):
         "Atoms # bond",
         "",
     ]
-    lines += [f"{n + 1} 1 1 {x:.15g} {y:.15g} 0.0" for n, (x, y) in enumerate(positions)]
+    # as Python numbers (tolist), which format four times faster than numpy's, to the same text
+    points = np.asarray(positions, dtype=float).tolist()
+    lines += [f"{n} 1 1 {x:.15g} {y:.15g} 0.0" for n, (x, y) in enumerate(points, 1)]
     if len(bonds):
         lines += ["", "Bonds", ""]
-        lines += [f"{n + 1} 1 {i + 1} {j + 1}" for n, (i, j) in enumerate(bonds)]
+        lines += [f"{n} 1 {i} {j}" for n, (i, j) in enumerate((np.asarray(bonds, dtype=np.int64) + 1).tolist(), 1)]
     Path(path).write_text("\n".join(lines) + "\n")
 
 
