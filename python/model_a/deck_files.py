@@ -7,6 +7,7 @@ import numpy as np
 
 from .. import defaults
 from ..lammps_data import write_lammps_data
+from ..text_cache import cached_text
 from .deck import deck_word
 
 WALL_TABLE_POINTS = 8001            # linear table on [0, WALL_TABLE_RANGE] d0 (see write_wall_table)
@@ -39,8 +40,14 @@ def write_wall_table(path, wall_decay, wall_strength,
     off by about (a dr)^2 / 8 of the local wall energy (dr = cutoff / points): 3e-4 at 2001
     points, which showed as a 2.6e-5 energy "drift" of a small disk although the COR agreed
     with the exact exponential to 4e-7. At 8001 points both errors are 16 times smaller and
-    the run costs the same.
+    the run costs the same. The text is made once per machine (diskimpact.text_cache).
     """
+    text = cached_text("wall-table", [wall_decay, wall_strength, points, cutoff],
+                       lambda: _wall_table_text(wall_decay, wall_strength, points, cutoff), __file__)
+    Path(path).write_text(text)
+
+
+def _wall_table_text(wall_decay, wall_strength, points, cutoff):
     r = np.linspace(0.0, cutoff, points)
     with np.errstate(over="ignore"):
         energy = wall_strength * np.exp(-wall_decay * r)
@@ -57,7 +64,7 @@ def write_wall_table(path, wall_decay, wall_strength,
         "",
     ]
     rows = [f"{n + 1} {ri:.17g} {ei:.17g} {fi:.17g}" for n, (ri, ei, fi) in enumerate(zip(r, energy, force))]
-    Path(path).write_text("\n".join(header + rows) + "\n")
+    return "\n".join(header + rows) + "\n"
 
 
 def prepare(settings, data, table):

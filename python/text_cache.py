@@ -1,0 +1,74 @@
+"""Texts made once per user and machine rather than once per process: model A's wall table
+(8001 lines, tens of milliseconds to format, against about 0.2 s for a whole impact at a
+calibrated step) is kept in the system's temp folder and read back by the next process.
+
+A text is found by what makes it: its parameters, the code that formats it (the sha256 of its
+source file, so that an edit makes every text anew) and numpy's version (whose exp it may
+call). It is written to a temporary name and renamed into place, so that processes running
+side by side each read a whole text or make their own. The folder is the user's own
+(diskimpact-UID-cache, mode 700): one that another user owns or can write in is not used,
+and nothing is cached then.
+"""
+
+import functools
+import hashlib
+import json
+import os
+from pathlib import Path
+import stat
+import tempfile
+
+import numpy as np
+
+MAX_CHARACTERS = 16_000_000  # a longer text (a wall table of 10^7 points) is made each time, not kept
+
+
+def cached_text(name, parameters, make, source):
+    """The text `make()` returns for `parameters` (JSON-able), read from the cache if a process
+    made it before; `name` starts its file's name, `source` is the file of the code that makes it."""
+    folder = _folder()
+    if folder is None:
+        return make()
+    key = json.dumps([parameters, _digest(str(source)), np.__version__], default=repr)
+    path = folder / f"{name}-{hashlib.sha256(key.encode()).hexdigest()}.txt"
+    try:
+        return path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        pass
+    text = make()
+    if len(text) <= MAX_CHARACTERS:
+        _store(path, text)
+    return text
+
+
+def _folder():
+    """The cache folder in the temp folder, made if missing; None unless it is a folder of this
+    user's that no one else may write in."""
+    folder = Path(tempfile.gettempdir()) / f"diskimpact-{os.getuid()}-cache"
+    try:
+        folder.mkdir(mode=0o700, exist_ok=True)
+        status = folder.lstat()
+    except OSError:
+        return None
+    if not stat.S_ISDIR(status.st_mode) or status.st_uid != os.getuid() or status.st_mode & 0o022:
+        return None
+    return folder
+
+
+@functools.cache
+def _digest(source):
+    return hashlib.sha256(Path(source).read_bytes()).hexdigest()
+
+
+def _store(path, text):
+    """Write `text` to `path` whole (a temporary name renamed into place); a failure keeps nothing."""
+    try:
+        handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    except OSError:
+        return
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as file:
+            file.write(text)
+        os.replace(temporary, path)
+    except OSError:
+        Path(temporary).unlink(missing_ok=True)
