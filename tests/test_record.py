@@ -250,3 +250,31 @@ def test_reader_refuses_a_value_of_the_wrong_kind_and_names_its_key(model_b_reco
     bad = _write_changed(model_b_record, tmp_path, keys, value)
     with pytest.raises(RecordError, match=f"^{re.escape(str(bad))}: {message}$"):
         load_record(bad)
+
+
+def test_the_commit_is_head_and_dirty_only_for_changed_sources(tmp_path, monkeypatch):
+    import subprocess
+
+    from diskimpact import paths
+    from diskimpact.record import git_commit
+
+    def git(*args):
+        return subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t", *args], cwd=tmp_path,
+                              check=True, capture_output=True, text=True).stdout.strip()
+
+    monkeypatch.setattr(paths, "checkout_root", lambda: tmp_path)
+    commit = git_commit.__wrapped__  # not the answer cached for this process
+    git("init", "--quiet")
+    (tmp_path / "python").mkdir()
+    (tmp_path / "python" / "a.py").write_text("one")
+    (tmp_path / "notes.txt").write_text("one")
+    assert commit() is None  # no commit yet
+    git("add", ".")
+    git("commit", "--quiet", "-m", "first")
+    head = git("rev-parse", "HEAD")
+    assert commit() == head
+    (tmp_path / "notes.txt").write_text("two")  # not a source path
+    (tmp_path / "python" / "new.py").write_text("untracked")
+    assert commit() == head
+    (tmp_path / "python" / "a.py").write_text("two")
+    assert commit() == head + "-dirty"

@@ -28,16 +28,19 @@ def software_versions(extra=None):
 @functools.cache
 def git_commit():
     """The commit of the source tree, with '-dirty' if its code or inputs (SOURCE_PATHS) have
-    uncommitted changes; None outside git or outside a checkout (an installed package). Asked
-    once per process."""
+    uncommitted changes; None outside git or outside a checkout (an installed package), or before
+    a first commit. Asked once per process, of one git command (its status names the commit)."""
     root = paths.checkout_root()
     if root is None:
         return None
     try:
-        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True,
-                              text=True, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", *SOURCE_PATHS],
-                               cwd=root, capture_output=True, text=True, check=True).stdout.strip()
+        status = subprocess.run(["git", "status", "--porcelain=v2", "--branch", "--untracked-files=no", "--",
+                                 *SOURCE_PATHS], cwd=root, capture_output=True, text=True, check=True).stdout
     except (OSError, subprocess.CalledProcessError):
         return None
+    lines = status.splitlines()
+    head = next((line.split()[2] for line in lines if line.startswith("# branch.oid ")), "(initial)")
+    if head == "(initial)":
+        return None
+    dirty = any(not line.startswith("#") for line in lines)
     return head + ("-dirty" if dirty else "")
