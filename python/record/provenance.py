@@ -3,6 +3,7 @@
 import functools
 import platform
 import subprocess
+import sys
 
 from .. import paths
 
@@ -15,14 +16,28 @@ SOURCE_PATHS = ("python", "modal", "linear", "analysis", "lammps_inputs", "rules
 def software_versions(extra=None):
     """Versions of what produced a record."""
     import numpy
-    import scipy
 
     from .. import __version__
 
     versions = {"diskimpact": __version__, "python": platform.python_version(),
-                "numpy": numpy.__version__, "scipy": scipy.__version__}
+                "numpy": numpy.__version__, "scipy": _scipy_version()}
     versions.update(extra or {})
     return versions
+
+
+def _scipy_version():
+    """scipy.__version__, from the module if a model imported it, else from its installed
+    distribution (the same text): a run of model A never imports scipy, which costs 20 ms."""
+    if "scipy" not in sys.modules:
+        import importlib.metadata
+
+        try:
+            return importlib.metadata.version("scipy")
+        except importlib.metadata.PackageNotFoundError:
+            pass
+    import scipy
+
+    return scipy.__version__
 
 
 @functools.cache
