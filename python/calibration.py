@@ -32,7 +32,6 @@ import io
 import json
 import math
 from pathlib import Path
-import statistics
 import sys
 import time
 
@@ -167,6 +166,8 @@ def _ensemble(point, settings, progress):
 
 
 def _mean(values):
+    import statistics  # here: --tolerance reads this module's table, and need not import it (5 ms)
+
     return statistics.fmean(values)
 
 
@@ -198,6 +199,8 @@ def _row(point, ladder, value, runs, reference_runs):
     row["cor_reference"] = _mean(reference_cors)
     row["cor_error"] = abs(row["cor"] - row["cor_reference"])
     if len(runs) > 1:
+        import statistics
+
         differences = [a - b for a, b in zip(cors, reference_cors)]
         row["cor_error_se"] = statistics.stdev(differences) / math.sqrt(len(runs))
         row["cor_std"] = statistics.stdev(cors)
