@@ -16,6 +16,7 @@ beside it. Bad input gets one message on stderr, exit status 2, and nothing writ
 """
 
 import argparse
+import gc
 import json
 import math
 from pathlib import Path
@@ -449,5 +450,15 @@ def _check_writable(option, paths):
             raise SceneError(f"{option} {path}: {reason}")
 
 
+def command_line():
+    """The `diskimpact` command (and python -m diskimpact.cli): main, then the end of its process
+    without Python's last collections over every object it made (gc.freeze). By then each output
+    is written and closed and no object holds a resource that needs them; they cost 35 to 45 ms,
+    a tenth of an impact at a calibrated step."""
+    status = main()
+    gc.freeze()
+    return status
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(command_line())
