@@ -1,10 +1,11 @@
 """Texts made once per user and machine rather than once per process: model A's wall table
-(8001 lines, tens of milliseconds to format, against about 0.2 s for a whole impact at a
-calibrated step) is kept in the system's temp folder and read back by the next process.
+(8001 lines, 30 ms to format) and the checked rows of a calibration table (as JSON, 25 ms to
+check against 8 to read back), against 0.2 s of LAMMPS for a whole impact at a calibrated
+step, are kept in the system's temp folder and read back by the next process.
 
-A text is found by what makes it: its parameters, the code that formats it (the sha256 of its
-source file, so that an edit makes every text anew) and numpy's version (whose exp it may
-call). It is written to a temporary name and renamed into place, so that processes running
+A text is found by what makes it: its parameters (a calibration table's are its sha256), the
+code that makes it (the sha256 of its source file, so that an edit makes every text anew) and
+numpy's version (whose exp it may call). It is written to a temporary name and renamed into place, so that processes running
 side by side each read a whole text or make their own. The folder is the user's own
 (diskimpact-UID-cache, mode 700): one that another user owns or can write in is not used,
 and nothing is cached then.

@@ -6,13 +6,15 @@ exits 2 before any run, and the analysis' figures 8 and 9 too."""
 import csv
 import io
 import json
+import os
 from pathlib import Path
+import tempfile
 
 import pytest
 
 from diskimpact import tolerance, verification
 from diskimpact.analysis.__main__ import main as analysis
-from diskimpact.calibration import COLUMNS, CalibrationTableError, read_table, read_table_and_sha256
+from diskimpact.calibration import COLUMNS, CalibrationTableError, _checked_rows, read_table, read_table_and_sha256
 from diskimpact.cli import main
 from diskimpact.record import load_record
 from side_file_helpers import one_error_line
@@ -61,6 +63,32 @@ def test_the_committed_table_is_read():
 def test_a_good_table_reads_back_its_rows(table):
     rows = read_table(table)
     assert len(rows) == len(ROWS) and rows[0]["value"] == 1.25e-3 and rows[-1]["cor_error"] is None
+
+
+@pytest.fixture
+def text_cache_folder(tmp_path, monkeypatch):
+    """diskimpact.text_cache's folder, in a temp folder of the test's own."""
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "temp"))
+    (tmp_path / "temp").mkdir()
+    return tmp_path / "temp" / f"diskimpact-{os.getuid()}-cache"
+
+
+def test_a_table_read_again_gives_the_same_rows(text_cache_folder):
+    checked = _checked_rows(COMMITTED_TABLE, COMMITTED_TABLE.read_text())
+    first, digest = read_table_and_sha256(COMMITTED_TABLE)
+    again, digest_again = read_table_and_sha256(COMMITTED_TABLE)   # from the cache
+    assert len(list(text_cache_folder.iterdir())) == 1
+    assert first == again == checked and digest == digest_again
+    assert [[type(v) for v in row.values()] for row in again] == [[type(v) for v in row.values()] for row in checked]
+    assert len({id(row["settings"]) for row in again}) == len(again)
+
+
+def test_a_bad_table_is_refused_each_time_it_is_read(table, text_cache_folder):
+    table.write_text(_cell(2, "cor_error", "abc")(ROWS))
+    for _ in range(2):
+        with pytest.raises(CalibrationTableError, match="line 4, cor_error"):
+            read_table(table)
+    assert not text_cache_folder.exists() or not list(text_cache_folder.iterdir())
 
 
 def _cell(row_index, column, text):
