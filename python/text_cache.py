@@ -1,14 +1,15 @@
-"""Texts made once per user and machine rather than once per process: model A's wall table
-(8001 lines, 30 ms to format) and the checked rows of a calibration table (as JSON, 25 ms to
-check against 8 to read back), against 0.2 s of LAMMPS for a whole impact at a calibrated
-step, are kept in the system's temp folder and read back by the next process.
+"""Texts made once per checkout rather than once per process: model A's wall table (8001
+lines, 30 ms to format) and the checked rows of a calibration table (as JSON, 25 ms to check
+against 8 to read back), against 0.2 s of LAMMPS for a whole impact at a calibrated step, are
+kept in the checkout's .cache/ (ignored by git) and read back by the next process.
 
 A text is found by what makes it: its parameters (a calibration table's are its sha256), the
 code that makes it (the sha256 of its source file, so that an edit makes every text anew) and
-numpy's version (whose exp it may call). It is written to a temporary name and renamed into place, so that processes running
-side by side each read a whole text or make their own. The folder is the user's own
-(diskimpact-UID-cache, mode 700): one that another user owns or can write in is not used,
-and nothing is cached then.
+numpy's version (whose exp it may call). It is written to a temporary name and renamed into
+place, so that processes running side by side each read a whole text or make their own. The
+folder is the user's own (mode 700): one that another user owns or can write in is not used,
+and nothing is cached then, nor by an installed package (no checkout); the temp folder is
+not used, as a run leaves its TMPDIR as it found it.
 """
 
 import functools
@@ -21,6 +22,9 @@ import tempfile
 
 import numpy as np
 
+from . import paths
+
+FOLDER = ".cache"  # in the checkout; .gitignore names it
 MAX_CHARACTERS = 16_000_000  # a longer text (a wall table of 10^7 points) is made each time, not kept
 
 
@@ -43,9 +47,12 @@ def cached_text(name, parameters, make, source):
 
 
 def _folder():
-    """The cache folder in the temp folder, made if missing; None unless it is a folder of this
-    user's that no one else may write in."""
-    folder = Path(tempfile.gettempdir()) / f"diskimpact-{os.getuid()}-cache"
+    """The checkout's cache folder, made if missing; None without a checkout, or unless it is a
+    folder of this user's that no one else may write in."""
+    root = paths.checkout_root()
+    if root is None:
+        return None
+    folder = root / FOLDER
     try:
         folder.mkdir(mode=0o700, exist_ok=True)
         status = folder.lstat()

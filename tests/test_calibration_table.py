@@ -6,13 +6,11 @@ exits 2 before any run, and the analysis' figures 8 and 9 too."""
 import csv
 import io
 import json
-import os
 from pathlib import Path
-import tempfile
 
 import pytest
 
-from diskimpact import tolerance, verification
+from diskimpact import paths, text_cache, tolerance, verification
 from diskimpact.analysis.__main__ import main as analysis
 from diskimpact.calibration import COLUMNS, CalibrationTableError, _checked_rows, read_table, read_table_and_sha256
 from diskimpact.cli import main
@@ -67,10 +65,9 @@ def test_a_good_table_reads_back_its_rows(table):
 
 @pytest.fixture
 def text_cache_folder(tmp_path, monkeypatch):
-    """diskimpact.text_cache's folder, in a temp folder of the test's own."""
-    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "temp"))
-    (tmp_path / "temp").mkdir()
-    return tmp_path / "temp" / f"diskimpact-{os.getuid()}-cache"
+    """diskimpact.text_cache's folder, in a checkout of the test's own."""
+    monkeypatch.setattr(paths, "checkout_root", lambda: tmp_path)
+    return tmp_path / text_cache.FOLDER
 
 
 def test_a_table_read_again_gives_the_same_rows(text_cache_folder):

@@ -1,21 +1,21 @@
-"""Texts made once per machine (diskimpact.text_cache): a text is made once for its parameters and
+"""Texts made once per checkout (diskimpact.text_cache): a text is made once for its parameters and
 read back whole, made anew when a parameter or the code that makes it changes, and never kept in
-a folder that another user could write in; model A's wall table reads the same made or cached."""
-
-import os
-import tempfile
+a folder that another user could write in, nor without a checkout; model A's wall table reads
+the same made or cached."""
 
 import pytest
 
-from diskimpact import text_cache
+from diskimpact import paths, text_cache
 from diskimpact.model_a import deck_files
 
 
 @pytest.fixture
-def temp_folder(tmp_path, monkeypatch):
-    """A temp folder of this test's own, where the cache folder goes."""
-    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
-    return tmp_path
+def cache(tmp_path, monkeypatch):
+    """The cache folder of a checkout of this test's own."""
+    checkout = tmp_path / "checkout"
+    checkout.mkdir()
+    monkeypatch.setattr(paths, "checkout_root", lambda: checkout)
+    return checkout / text_cache.FOLDER
 
 
 def _counted(texts):
@@ -28,19 +28,18 @@ def _counted(texts):
     return make, made
 
 
-def test_a_text_is_made_once_and_read_back(temp_folder, tmp_path):
+def test_a_text_is_made_once_and_read_back(cache, tmp_path):
     source = tmp_path / "maker.py"
     source.write_text("one version")
     make, made = _counted(["first", "second"])
     assert text_cache.cached_text("t", [1.0, 2], make, source) == "first"
     assert text_cache.cached_text("t", [1.0, 2], make, source) == "first"
     assert made == ["first"]
-    cache = temp_folder / f"diskimpact-{os.getuid()}-cache"
     assert [path.read_text() for path in cache.iterdir()] == ["first"]   # no temporary file left
     assert cache.stat().st_mode & 0o777 == 0o700
 
 
-def test_other_parameters_or_edited_code_make_the_text_anew(temp_folder, tmp_path):
+def test_other_parameters_or_edited_code_make_the_text_anew(cache, tmp_path):
     source = tmp_path / "maker.py"
     source.write_text("one version")
     make, made = _counted(["a", "b", "c", "d"])
@@ -54,8 +53,7 @@ def test_other_parameters_or_edited_code_make_the_text_anew(temp_folder, tmp_pat
     assert made == ["a", "b", "c", "d"]
 
 
-def test_a_cache_folder_others_can_write_in_is_not_used(temp_folder, tmp_path):
-    cache = temp_folder / f"diskimpact-{os.getuid()}-cache"
+def test_a_cache_folder_others_can_write_in_is_not_used(cache, tmp_path):
     cache.mkdir()
     cache.chmod(0o777)
     source = tmp_path / "maker.py"
@@ -66,7 +64,14 @@ def test_a_cache_folder_others_can_write_in_is_not_used(temp_folder, tmp_path):
     assert list(cache.iterdir()) == []
 
 
-def test_the_wall_table_is_the_same_made_or_cached(temp_folder, tmp_path):
+def test_nothing_is_cached_without_a_checkout(monkeypatch, tmp_path):
+    monkeypatch.setattr(paths, "checkout_root", lambda: None)
+    make, made = _counted(["a", "b"])
+    text_cache.cached_text("t", [1], make, __file__)
+    assert text_cache.cached_text("t", [1], make, __file__) == "b"
+
+
+def test_the_wall_table_is_the_same_made_or_cached(cache, tmp_path):
     made = deck_files._wall_table_text(100.0, 50.0, 2001, deck_files.WALL_TABLE_RANGE)
     deck_files.write_wall_table(tmp_path / "first.table", 100.0, 50.0, 2001)
     deck_files.write_wall_table(tmp_path / "second.table", 100.0, 50.0, 2001)
