@@ -40,7 +40,7 @@ def write_wall_table(path, wall_decay, wall_strength,
     off by about (a dr)^2 / 8 of the local wall energy (dr = cutoff / points): 3e-4 at 2001
     points, which showed as a 2.6e-5 energy "drift" of a small disk although the COR agreed
     with the exact exponential to 4e-7. At 8001 points both errors are 16 times smaller and
-    the run costs the same. The text is made once per machine (diskimpact.text_cache).
+    the run costs the same. The text is made once per checkout (diskimpact.text_cache).
     """
     text = cached_text("wall-table", [wall_decay, wall_strength, points, cutoff],
                        lambda: _wall_table_text(wall_decay, wall_strength, points, cutoff), __file__)
