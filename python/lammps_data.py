@@ -41,6 +41,11 @@ def write_configuration_data(path, configuration, title):
 
 def write_lammps_data(path, positions, bonds, header, radius):
     """Points (N, 2) and bonds (M, 2) as a LAMMPS data file, one atom and one bond type."""
+    Path(path).write_text(lammps_data_text(positions, bonds, header, radius))
+
+
+def lammps_data_text(positions, bonds, header, radius):
+    """The text of write_lammps_data's file."""
     low = positions.min(axis=0) if len(positions) else np.zeros(2)
     high = positions.max(axis=0) if len(positions) else np.zeros(2)
     half_width = max(1.5 * radius + 5.0, float(np.max(np.abs(positions[:, 0]), initial=0.0)) + 1.0)
@@ -69,7 +74,7 @@ def write_lammps_data(path, positions, bonds, header, radius):
     if len(bonds):
         lines += ["", "Bonds", ""]
         lines += [f"{n} 1 {i} {j}" for n, (i, j) in enumerate((np.asarray(bonds, dtype=np.int64) + 1).tolist(), 1)]
-    Path(path).write_text("\n".join(lines) + "\n")
+    return "\n".join(lines) + "\n"
 
 
 def read_lammps_data(path):

@@ -1,7 +1,8 @@
-"""Texts made once per checkout rather than once per process: model A's wall table (8001
-lines, 30 ms to format) and the checked rows of a calibration table (as JSON, 25 ms to check
-against 8 to read back), against 0.2 s of LAMMPS for a whole impact at a calibrated step, are
-kept in the checkout's .cache/ (ignored by git) and read back by the next process.
+"""Texts made once per checkout rather than once per process: model A's deck inputs (its wall
+table, 8001 lines, 30 ms to format; its disk's data file, 6 ms at R = 20) and the checked rows
+of a calibration table (as JSON, 25 ms to check against 8 to read back), against 0.2 s of
+LAMMPS for a whole impact at a calibrated step, are kept in the checkout's .cache/ (ignored by
+git) and read back by the next process.
 
 A text is found by what makes it: its parameters (a calibration table's are its sha256), the
 code that makes it (the sha256 of its source file, so that an edit makes every text anew) and

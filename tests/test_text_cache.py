@@ -1,7 +1,7 @@
 """Texts made once per checkout (diskimpact.text_cache): a text is made once for its parameters and
 read back whole, made anew when a parameter or the code that makes it changes, and never kept in
-a folder that another user could write in, nor without a checkout; model A's wall table reads
-the same made or cached."""
+a folder that another user could write in, nor without a checkout; model A's wall table and disk
+data file read the same made or cached."""
 
 import pytest
 
@@ -78,3 +78,19 @@ def test_the_wall_table_is_the_same_made_or_cached(cache, tmp_path):
     assert (tmp_path / "first.table").read_text() == made == (tmp_path / "second.table").read_text()
     deck_files.write_wall_table(tmp_path / "other.table", 100.0, 25.0, 2001)
     assert (tmp_path / "other.table").read_text() != made
+
+
+def test_the_disk_data_file_is_the_same_made_or_cached(cache, tmp_path):
+    from diskimpact.lammps_data import write_lammps_data
+    from diskimpact.network.lattice import build_disk
+
+    disk = build_disk(5, 0.0)
+    made = tmp_path / "made.data"
+    write_lammps_data(made, disk.positions + [0.0, disk.rim_depth], disk.bonds,
+                      f"diskimpact model A disk, R = 5 d0, {disk.n_points} mass points", 5)
+    for name in ("first.data", "second.data"):
+        deck_files.write_disk_data(tmp_path / name, disk)
+        assert (tmp_path / name).read_bytes() == made.read_bytes()
+    deck_files.write_disk_data(tmp_path / "turned.data", build_disk(5, 30.0))
+    assert (tmp_path / "turned.data").read_bytes() != made.read_bytes()
+    assert len(list(cache.iterdir())) == 2

@@ -1,12 +1,12 @@
 """Files the model A deck reads: the disk as a LAMMPS data file, and the wall potential table."""
 
+import hashlib
 from pathlib import Path
 import shlex
 
 import numpy as np
 
-from .. import defaults
-from ..lammps_data import write_lammps_data
+from .. import defaults, lammps_data
 from ..text_cache import cached_text
 from .deck import deck_word
 
@@ -19,11 +19,21 @@ def write_disk_data(path, disk):
 
     The disk sits with its lowest site on y = 0; the deck lifts it to its start gap. The box
     leaves room for a flattened disk (x) and for the rebound (y); boundaries are fixed, so a
-    point that leaves it stops the run with "Lost atoms".
+    point that leaves it stops the run with "Lost atoms". The text is made once per checkout
+    and disk (diskimpact.text_cache).
     """
     positions = disk.positions + np.array([0.0, disk.rim_depth])
-    write_lammps_data(path, positions, disk.bonds,
-                      f"diskimpact model A disk, R = {disk.radius} d0, {disk.n_points} mass points", disk.radius)
+    header = f"diskimpact model A disk, R = {disk.radius} d0, {disk.n_points} mass points"
+    text = cached_text("disk-data", [_digest(positions), _digest(disk.bonds), header, disk.radius],
+                       lambda: lammps_data.lammps_data_text(positions, disk.bonds, header, disk.radius),
+                       lammps_data.__file__)
+    Path(path).write_text(text)
+
+
+def _digest(array):
+    """What tells `array` from any other: the sha256 of its bytes, its shape and its dtype."""
+    array = np.ascontiguousarray(array)
+    return [hashlib.sha256(array.tobytes()).hexdigest(), array.shape, array.dtype.str]
 
 
 def wall_table_keyword(wall_decay, wall_strength):
