@@ -55,6 +55,16 @@ def test_impact_prints_and_writes_one_record(tmp_path):
     assert (tmp_path / written["outputs"]["series"]).exists()
 
 
+def test_a_model_a_impact_imports_no_scipy_matplotlib_jsonschema_or_mdanalysis(tmp_path):
+    """What its own run does not use it does not import (each costs tens of ms of the command)."""
+    check = ("import sys; from diskimpact.cli import main; "
+             f"status = main(['impact', '--model', 'A', '--radius', '5', '--velocity', '0.1', "
+             f"'--tolerance', '1e-3', '--out', {str(tmp_path / 'a.json')!r}]); "
+             "print(status, sorted(m for m in ('scipy', 'matplotlib', 'jsonschema', 'MDAnalysis') if m in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True)
+    assert done.stdout.splitlines()[-1] == "0 []", done.stderr
+
+
 def test_prepare_writes_files_the_deck_reads(tmp_path, capsys):
     assert main(["prepare", "--radius", "7", "--dir", str(tmp_path)]) == 0
     assert (tmp_path / "disk_R7.data").exists() and (tmp_path / "wall.table").exists()
