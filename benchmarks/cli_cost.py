@@ -188,7 +188,8 @@ def import_seconds(extra, folder, env):
 
 def parts(extra, folder, env):
     """({part: own wall seconds}, {part: own CPU seconds}, {part: calls}) of one instrumented
-    process (its start and exit: wall seconds only, and CPU alike)."""
+    process; Python's start and the exit after main are wall seconds in both (no clock of the
+    process runs then)."""
     argv = [*SCENE, *extra, "--out", str(Path(folder) / "impact.json")]
     spawned = time.time()
     done = subprocess.run([sys.executable, "-c", CHILD, json.dumps([PARTS, argv])], check=True,
