@@ -32,7 +32,6 @@ import io
 import json
 import math
 from pathlib import Path
-import statistics
 import sys
 import time
 
@@ -42,6 +41,7 @@ from .models import get
 from .paths import path_number
 from .record import git_commit, software_versions
 from .scene import Scene, SceneError
+from .text_cache import cached_text
 
 COLUMNS = ("base", "model", "base_scene", "ladder", "knob", "value", "settings", "tunable", "temperature",
            "impact_velocity", "samples", "finished", "status", "cor", "cor_reference", "cor_error",
@@ -167,6 +167,8 @@ def _ensemble(point, settings, progress):
 
 
 def _mean(values):
+    import statistics  # here: --tolerance reads this module's table, and need not import it (5 ms)
+
     return statistics.fmean(values)
 
 
@@ -198,6 +200,8 @@ def _row(point, ladder, value, runs, reference_runs):
     row["cor_reference"] = _mean(reference_cors)
     row["cor_error"] = abs(row["cor"] - row["cor_reference"])
     if len(runs) > 1:
+        import statistics
+
         differences = [a - b for a, b in zip(cors, reference_cors)]
         row["cor_error_se"] = statistics.stdev(differences) / math.sqrt(len(runs))
         row["cor_std"] = statistics.stdev(cors)
@@ -279,6 +283,7 @@ LOWER_BOUNDS = {"temperature": 0, "samples": 1, "finished": 0, "cor_error": 0, "
 POSITIVE_COLUMNS = ("impact_velocity",)
 INTEGER_COLUMNS = ("samples", "finished")
 JSON_COLUMNS = ("settings", "reference", "base_scene")
+_NUMBER_COLUMNS, _JSON_COLUMNS = frozenset(NUMBER_COLUMNS), frozenset(JSON_COLUMNS)  # asked of every cell
 STATUSES = ("ok", "unstable", "not_over", "reference_failed")
 TUNABLE = {"True": True, "False": False}
 
@@ -299,7 +304,8 @@ def read_table_and_sha256(path):
     the file, the line and the column, unless it is one: UTF-8 text, every column of COLUMNS, a
     cell per column in each row, numbers finite and within LOWER_BOUNDS (integers where counted),
     tunable True or False, a known status, settings, reference and base_scene JSON objects, the
-    ladder's value its settings' own, and at least one row."""
+    ladder's value its settings' own, and at least one row. A table read before (the same sha256)
+    is read back from its rows kept as JSON (diskimpact.text_cache), about three times faster."""
     path = Path(path)
     try:
         data = path.read_bytes()
@@ -307,22 +313,31 @@ def read_table_and_sha256(path):
     except (OSError, UnicodeDecodeError) as error:
         raise CalibrationTableError(f"{path}: not a readable calibration table "
                                     f"({getattr(error, 'strerror', None) or error})") from None
+    digest = hashlib.sha256(data).hexdigest()
+    rows = cached_text("calibration-rows", [digest], lambda: json.dumps(_checked_rows(path, text)), __file__)
+    return json.loads(rows), digest
+
+
+def _checked_rows(path, text):
+    """The rows of the table `text` (read from `path`), each checked (read_table_and_sha256)."""
     reader = csv.DictReader(io.StringIO(text, newline=""))
     try:
         missing = [column for column in COLUMNS if column not in (reader.fieldnames or ())]
         if missing:
             raise CalibrationTableError(f"{path}: line 1: no column {missing[0]}"
                                         + (f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""))
-        rows = [_checked_row(path, reader.line_num, raw) for raw in reader]
+        objects = {}  # the JSON cells' texts, parsed once each: a table repeats a few hundred of them
+        rows = [_checked_row(path, reader.line_num, raw, objects) for raw in reader]
     except csv.Error as error:
         raise CalibrationTableError(f"{path}: line {reader.line_num}: not CSV ({error})") from None
     if not rows:
         raise CalibrationTableError(f"{path}: no rows")
-    return rows, hashlib.sha256(data).hexdigest()
+    return rows
 
 
-def _checked_row(path, line, raw):
-    """The row `raw` of the table with its cells as values; CalibrationTableError naming the cell."""
+def _checked_row(path, line, raw, objects):
+    """The row `raw` of the table with its cells as values; CalibrationTableError naming the cell.
+    objects: {text: its _json_object} of the JSON cells read so far (each row gets its own copy)."""
     def bad(column, what):
         return CalibrationTableError(f"{path}: line {line}, {column}: {what}")
 
@@ -330,14 +345,16 @@ def _checked_row(path, line, raw):
         raise bad("cells", "not one cell per column")
     row = {}
     for key, text in raw.items():
-        if key in NUMBER_COLUMNS:
+        if key in _NUMBER_COLUMNS:
             row[key] = None if text == "" else _number(text)
         elif key == "tunable":
             row[key] = TUNABLE.get(text)
-        elif key in JSON_COLUMNS:
-            row[key] = _json_object(text)
-            if row[key] is None:
+        elif key in _JSON_COLUMNS:
+            if text not in objects:
+                objects[text] = _json_object(text)
+            if objects[text] is None:
                 raise bad(key, f"{text[:30]!r} is not a JSON object of numbers, texts, true/false and null")
+            row[key] = dict(objects[text])  # flat (values are scalars): a copy is the row's own
         else:
             row[key] = text
     for column in REQUIRED_COLUMNS:
@@ -363,7 +380,9 @@ def _checked_row(path, line, raw):
 
 
 def _number(text):
-    for kind in (int, float):
+    """int, else float, else the text itself (int never reads a '.' or an exponent: not tried then)."""
+    kinds = (float,) if "." in text or "e" in text or "E" in text else (int, float)
+    for kind in kinds:
         try:
             return kind(text)
         except ValueError:

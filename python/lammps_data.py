@@ -41,6 +41,11 @@ def write_configuration_data(path, configuration, title):
 
 def write_lammps_data(path, positions, bonds, header, radius):
     """Points (N, 2) and bonds (M, 2) as a LAMMPS data file, one atom and one bond type."""
+    Path(path).write_text(lammps_data_text(positions, bonds, header, radius))
+
+
+def lammps_data_text(positions, bonds, header, radius):
+    """The text of write_lammps_data's file."""
     low = positions.min(axis=0) if len(positions) else np.zeros(2)
     high = positions.max(axis=0) if len(positions) else np.zeros(2)
     half_width = max(1.5 * radius + 5.0, float(np.max(np.abs(positions[:, 0]), initial=0.0)) + 1.0)
@@ -63,11 +68,13 @@ def write_lammps_data(path, positions, bonds, header, radius):
         "Atoms # bond",
         "",
     ]
-    lines += [f"{n + 1} 1 1 {x:.15g} {y:.15g} 0.0" for n, (x, y) in enumerate(positions)]
+    # as Python numbers (tolist), which format four times faster than numpy's, to the same text
+    points = np.asarray(positions, dtype=float).tolist()
+    lines += [f"{n} 1 1 {x:.15g} {y:.15g} 0.0" for n, (x, y) in enumerate(points, 1)]
     if len(bonds):
         lines += ["", "Bonds", ""]
-        lines += [f"{n + 1} 1 {i + 1} {j + 1}" for n, (i, j) in enumerate(bonds)]
-    Path(path).write_text("\n".join(lines) + "\n")
+        lines += [f"{n} 1 {i} {j}" for n, (i, j) in enumerate((np.asarray(bonds, dtype=np.int64) + 1).tolist(), 1)]
+    return "\n".join(lines) + "\n"
 
 
 def read_lammps_data(path):

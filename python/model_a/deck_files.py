@@ -1,12 +1,13 @@
 """Files the model A deck reads: the disk as a LAMMPS data file, and the wall potential table."""
 
+import hashlib
 from pathlib import Path
 import shlex
 
 import numpy as np
 
-from .. import defaults
-from ..lammps_data import write_lammps_data
+from .. import defaults, lammps_data
+from ..text_cache import cached_text
 from .deck import deck_word
 
 WALL_TABLE_POINTS = 8001            # linear table on [0, WALL_TABLE_RANGE] d0 (see write_wall_table)
@@ -18,11 +19,21 @@ def write_disk_data(path, disk):
 
     The disk sits with its lowest site on y = 0; the deck lifts it to its start gap. The box
     leaves room for a flattened disk (x) and for the rebound (y); boundaries are fixed, so a
-    point that leaves it stops the run with "Lost atoms".
+    point that leaves it stops the run with "Lost atoms". The text is made once per checkout
+    and disk (diskimpact.text_cache).
     """
     positions = disk.positions + np.array([0.0, disk.rim_depth])
-    write_lammps_data(path, positions, disk.bonds,
-                      f"diskimpact model A disk, R = {disk.radius} d0, {disk.n_points} mass points", disk.radius)
+    header = f"diskimpact model A disk, R = {disk.radius} d0, {disk.n_points} mass points"
+    text = cached_text("disk-data", [_digest(positions), _digest(disk.bonds), header, disk.radius],
+                       lambda: lammps_data.lammps_data_text(positions, disk.bonds, header, disk.radius),
+                       lammps_data.__file__)
+    Path(path).write_text(text)
+
+
+def _digest(array):
+    """What tells `array` from any other: the sha256 of its bytes, its shape and its dtype."""
+    array = np.ascontiguousarray(array)
+    return [hashlib.sha256(array.tobytes()).hexdigest(), array.shape, array.dtype.str]
 
 
 def wall_table_keyword(wall_decay, wall_strength):
@@ -39,8 +50,14 @@ def write_wall_table(path, wall_decay, wall_strength,
     off by about (a dr)^2 / 8 of the local wall energy (dr = cutoff / points): 3e-4 at 2001
     points, which showed as a 2.6e-5 energy "drift" of a small disk although the COR agreed
     with the exact exponential to 4e-7. At 8001 points both errors are 16 times smaller and
-    the run costs the same.
+    the run costs the same. The text is made once per checkout (diskimpact.text_cache).
     """
+    text = cached_text("wall-table", [wall_decay, wall_strength, points, cutoff],
+                       lambda: _wall_table_text(wall_decay, wall_strength, points, cutoff), __file__)
+    Path(path).write_text(text)
+
+
+def _wall_table_text(wall_decay, wall_strength, points, cutoff):
     r = np.linspace(0.0, cutoff, points)
     with np.errstate(over="ignore"):
         energy = wall_strength * np.exp(-wall_decay * r)
@@ -57,7 +74,7 @@ def write_wall_table(path, wall_decay, wall_strength,
         "",
     ]
     rows = [f"{n + 1} {ri:.17g} {ei:.17g} {fi:.17g}" for n, (ri, ei, fi) in enumerate(zip(r, energy, force))]
-    Path(path).write_text("\n".join(header + rows) + "\n")
+    return "\n".join(header + rows) + "\n"
 
 
 def prepare(settings, data, table):
