@@ -130,11 +130,11 @@ calibration:                    # table: where it is written (default results/ca
     - name: A_R20
       scene: {model: A, radius: 20}
       velocities: [0.001, 0.002, 0.005, 0.01, 0.03, 0.1, 0.2, 0.3]
-      thermal:                            # the sweep's bias bounds: 8 seeds a point, paired with the reference's
+      thermal:
         temperatures: [0.03, 0.05]
-        velocities: [0.002, 0.03, 0.1, 0.2, 0.3]
-        samples: 8
-        reference: {dt: 3.2e-3}          # twice the paper's step (the paper profile's T > 0 step until 2026-12-17)
+        velocities: [0.002, 0.03, 0.1, 0.3]
+        samples: 3
+        reference: {dt: 3.2e-3}          # twice the paper's step (the paper profile's T > 0 runs until now)
         values: {dt: [6.4e-3, 1.28e-2, 1.92e-2, 2.56e-2, 3.2e-2, 3.84e-2, 5.12e-2]}
       ladders:
         - knob: dt                        # sqrt(m/kappa); the paper: 1.6e-3

@@ -139,7 +139,7 @@ def figure_pareto(rows, png_path, table=None):
                         "step), its total error (the step's bias bound, tolerance.bias_bound without the safety "
                         f"factor, plus {CONFIDENCE:g} sigma/sqrt(n), sigma the calibrated spread of one COR) "
                         "against its cost, n x wall seconds per impact; a Pareto front per base. Square: the step "
-                        f"--tolerance {THERMAL_TOLERANCE} chooses for the paper profile's mean of "
+                        f"--tolerance {THERMAL_TOLERANCE} chooses for a mean of "
                         f"{defaults.SAMPLES_PER_STATE} samples; star: the least rms error sqrt(bias^2 + "
                         "sigma^2/n) at the square's cost (at each step the most samples it buys).")
         fig.suptitle(textwrap.fill(caption, width=int(16 * fig.get_figwidth())), fontsize=8)

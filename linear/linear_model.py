@@ -116,12 +116,12 @@ class LinearLatticeModel(SpringNetworkModel):
         settings = {"gap": result["gap"], "wall_sites": int(result["wall_sites"]), "integrator": integrator,
                     "wall": "V0 exp(-a y) on every site, shifted to zero at y = 1 d0",
                     "start_height_of_centre": result["start_height"]} | extra
-        if result.get("free_steps"):
+        units = {"wall_sites": "sites", "gap": "d0", "start_height_of_centre": "d0", "modes": "modes"}
+        if result.get("free_steps"):  # the free-run start (off by default, network.start_gap)
             settings |= {"reach": result["reach"], "excursion": result["excursion"],
                          "free_steps": result["free_steps"], "free_time": result["free_steps"] * scene.dt}
-        impact = network_result(scene, disk, result, series, final, settings,
-                                {"wall_sites": "sites", "gap": "d0", "start_height_of_centre": "d0", "modes": "modes",
-                                 "reach": "d0", "excursion": "d0", "free_steps": "steps", "free_time": "sqrt(m / kappa)"})
+            units |= {"reach": "d0", "excursion": "d0", "free_steps": "steps", "free_time": "sqrt(m / kappa)"}
+        impact = network_result(scene, disk, result, series, final, settings, units)
         check_validity(scene, impact.results)
         if trajectory is not None:
             impact.trajectory = lattice_trajectory(impact, result["frames"], trajectory.every)

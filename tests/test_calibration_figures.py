@@ -256,12 +256,15 @@ def test_paired_table_gives_each_steps_ratio_and_per_point_the_median_bias_bound
         assert line["chosen_predicted_bias"] == choice.predicted_error
 
 
-def test_thermal_tolerance_is_the_paper_profiles():
+def test_thermal_tolerance_is_the_paper_profiles_where_it_sets_one():
+    """The budget figure's tolerance is one --tolerance reads, and any relative tolerance the paper
+    profile's samples use is the same; its sample count is the figure's."""
     config = yaml.safe_load((Path(__file__).resolve().parents[1] / "config.yaml").read_text())
     sweep = config["profiles"]["paper"]["temperature_sweep"]
-    thermal = {str(tolerance.parse_tolerance(f"{k}={v}")) for entry in sweep["models"]
-               for k, v in entry.get("thermal", {}).get("tolerance", {}).items()}
-    assert thermal == {str(tolerance.parse_tolerance(calibration_tables.THERMAL_TOLERANCE))}
+    relative = {str(tolerance.parse_tolerance(f"{k}={v}")) for entry in sweep["models"]
+                for k, v in ((entry.get("thermal") or {}).get("tolerance") or {}).items() if k == "standard_error"}
+    assert tolerance.parse_tolerance(calibration_tables.THERMAL_TOLERANCE).relative
+    assert relative <= {str(tolerance.parse_tolerance(calibration_tables.THERMAL_TOLERANCE))}
     assert sweep["samples"] == defaults.SAMPLES_PER_STATE
 
 

@@ -82,12 +82,12 @@ def test_old_thermal_start_has_requested_temperature_and_no_net_motion(small_sce
 
 
 def test_free_run_settles_the_kinetic_temperature_and_places_the_deepest_dip_at_the_reach(small_scene, tmp_path):
-    """After the free run the kinetic temperature is near T/2 (equipartition), momentum and
+    """The free-run start (off by default: it biases the COR, start_gap). After the free run the kinetic temperature is near T/2 (equipartition), momentum and
     angular momentum are still zero, and the centre of mass stands the rest depth plus the
     measured excursion above the reach, so that the lowest site is out of it."""
     scene = small_scene(radius=8, impact_velocity=0.05, temperature=0.02, seed=5, max_steps=10**6)
-    x, v, result = _deck_start(scene, tmp_path)
-    assert result["free_steps"] == free_steps(0.02, scene.dt, scene.sample_every) > 0
+    x, v, result = _deck_start(scene, tmp_path, thermalise="10.0")
+    assert result["free_steps"] == free_steps(0.02, scene.dt, scene.sample_every, free_time=10.0) > 0
     assert np.allclose(v.mean(axis=0), [0.0, -0.05], atol=1e-12)
     temperature, angular = _internal_motion(x, v)
     assert abs(angular) < 1e-9

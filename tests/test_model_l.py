@@ -14,6 +14,7 @@ from diskimpact.linear import dynamics
 from diskimpact.linear.dynamics import thermal_velocities
 from diskimpact.linear.stiffness import stiffness_matrix
 from diskimpact.models import SceneError
+from diskimpact.network import start_gap
 from diskimpact.network.start_gap import THERMAL_MARGIN, free_steps
 from diskimpact.record import load_record
 from diskimpact.scene import Scene
@@ -74,9 +75,22 @@ def test_thermal_start_is_model_a_protocol():
     assert not np.allclose(velocities, thermal_velocities(disk.positions, 0.03, seed=8))
 
 
-def test_same_seed_same_record_and_a_thermal_run_starts_clear_of_the_reach_and_ends_where_the_old_start_began():
-    """The free run's deepest dip, put at the wall's reach, leaves the lowest site above it; the
-    run ends once the centre is 3 sqrt(T) above its height with the lowest rest site at the reach."""
+def test_same_seed_same_record_and_a_thermal_run_ends_back_at_its_start_height():
+    first = run_impact(scene(temperature=0.01, seed=3, impact_velocity=0.1))
+    again = run_impact(scene(temperature=0.01, seed=3, impact_velocity=0.1))
+    other = run_impact(scene(temperature=0.01, seed=4, impact_velocity=0.1))
+    assert first.cor == again.cor and first.steps == again.steps
+    assert first.cor != other.cor
+    assert "free_steps" not in first.settings   # the free-run start is off by default
+    result, series, _ = dynamics.run(build_disk(5), scene(temperature=0.01, seed=3, impact_velocity=0.1))
+    assert series["ycm"][-1] >= result["start_height"] and series["vcm"][-1] > 0
+
+
+def test_the_free_run_start_places_the_deepest_dip_at_the_reach_and_ends_where_the_old_start_began(monkeypatch):
+    """The free-run start (off by default: it biases the COR, start_gap): its deepest dip, put at
+    the wall's reach, leaves the lowest site above it; the run ends once the centre is 3 sqrt(T)
+    above its height with the lowest rest site at the reach."""
+    monkeypatch.setattr(start_gap, "FREE_RUN_TIME", 10.0)
     first = run_impact(scene(temperature=0.01, seed=3, impact_velocity=0.1))
     again = run_impact(scene(temperature=0.01, seed=3, impact_velocity=0.1))
     other = run_impact(scene(temperature=0.01, seed=4, impact_velocity=0.1))
@@ -92,7 +106,8 @@ def test_same_seed_same_record_and_a_thermal_run_starts_clear_of_the_reach_and_e
     assert series["ycm"][-1] >= clear and series["vcm"][-1] > 0
 
 
-def test_a_thermal_start_that_outlasts_max_steps_is_refused():
+def test_a_thermal_start_that_outlasts_max_steps_is_refused(monkeypatch):
+    monkeypatch.setattr(start_gap, "FREE_RUN_TIME", 10.0)
     with pytest.raises(SceneError, match="runs free for"):
         scene(temperature=0.01, max_steps=100)
 

@@ -149,7 +149,7 @@ def _read_series(path):
 
 
 def _impact_result(scene, disk, result, series, positions, lammps_version):
-    if scene.temperature > 0:
+    if result["free_steps"] > 0:
         start = {"reach": result["reach"], "excursion": result["excursion"], "free_steps": result["free_steps"],
                  "free_time": result["free_steps"] * scene.dt,
                  "contact_over": "v_cm > 0, wall energy below its start level, centre of mass 3 sqrt(T) d0 above "
@@ -157,8 +157,9 @@ def _impact_result(scene, disk, result, series, positions, lammps_version):
         start_units = {"reach": "d0", "excursion": "d0", "free_steps": "steps", "free_time": "sqrt(m / kappa)"}
     else:
         start = {"gap_formula": gap_for(scene.impact_velocity, scene.wall_decay, scene.wall_strength,
-                                        scene.gap_tolerance),
-                 "contact_over": "v_cm > 0, wall energy below its start level"}
+                                        scene.gap_tolerance, scene.temperature),
+                 "contact_over": "v_cm > 0, wall energy below its start level"
+                                 + (", centre of mass back at its start height" if scene.temperature > 0 else "")}
         start_units = {"gap_formula": "d0"}
     settings = {
         "gap": result["gap"],
