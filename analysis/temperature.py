@@ -5,6 +5,8 @@ import math
 
 import numpy as np
 
+from diskimpact.tolerance import parse_tolerance
+
 from . import critical
 
 FIT_RANGE = (0.02, 0.05)      # T/T0 range of the linear fit, as in the seed
@@ -119,10 +121,12 @@ def step_bias_check(rows):
     samples, _ = group_samples(rows)
     for (model, temperature), by_velocity in sorted(samples.items()):
         for velocity, group in sorted(by_velocity.items()):
-            tolerance = str(group[0].get("tolerance") or "")
-            if not tolerance.startswith("standard_error="):
+            if not group[0].get("tolerance"):
                 continue
-            fraction = float(tolerance.partition("=")[2])
+            tolerance = parse_tolerance(group[0]["tolerance"])
+            if not tolerance.relative:
+                continue
+            fraction = tolerance.error
             cors = np.array([r["cor"] for r in group], dtype=float)
             error = float(cors.std(ddof=1) / math.sqrt(cors.size)) if cors.size > 1 else math.nan
             bias = group[0]["predicted_error"]

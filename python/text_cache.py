@@ -19,11 +19,11 @@ import json
 import os
 from pathlib import Path
 import stat
-import tempfile
 
 import numpy as np
 
 from . import paths
+from .output_files import staged
 
 FOLDER = ".cache"  # in the checkout; .gitignore names it
 MAX_CHARACTERS = 16_000_000  # a longer text (a wall table of 10^7 points) is made each time, not kept
@@ -70,14 +70,9 @@ def _digest(source):
 
 
 def _store(path, text):
-    """Write `text` to `path` whole (a temporary name renamed into place); a failure keeps nothing."""
+    """Write `text` to `path` whole (output_files.staged); a failure keeps nothing."""
     try:
-        handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+        with staged(path) as temporary:
+            temporary.write_text(text, encoding="utf-8")
     except OSError:
-        return
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as file:
-            file.write(text)
-        os.replace(temporary, path)
-    except OSError:
-        Path(temporary).unlink(missing_ok=True)
+        pass

@@ -87,10 +87,11 @@ def parse_tolerance(text):
         error = float(value)
     except ValueError:
         error = None
-    if measure == STANDARD_ERROR and (error is None or not is_number(error) or not 0 < error <= 1):
+    in_range = error is not None and is_number(error) and 0 < error <= 1
+    if measure == STANDARD_ERROR and not in_range:
         raise SceneError(f"--tolerance standard_error=F: the fraction of the standard error must be in (0, 1], "
                          f"got {text!r}")
-    if measure not in (*ERROR_COLUMNS, STANDARD_ERROR) or error is None or not is_number(error) or not 0 < error <= 1:
+    if measure not in (*ERROR_COLUMNS, STANDARD_ERROR) or not in_range:
         raise SceneError(f"--tolerance must be an error in (0, 1], optionally as MEASURE=ERROR with "
                          f"MEASURE one of {', '.join(ERROR_COLUMNS)}, or standard_error=F at T > 0, got {text!r}")
     return Tolerance(measure, error)
@@ -194,9 +195,11 @@ def choose(scene, tolerance, table=DEFAULT_TABLE, safety=DEFAULT_SAFETY, samples
     rows, digest = _table(str(table))
     common = {"tolerance": tolerance, "safety": safety, "table": str(table), "table_sha256": digest}
     candidates, reasons = _candidates(scene, rows, tolerance.column, safety, samples)
-    if tolerance.relative:
-        reasons += [f"{c.base} has no sample spread at v/c = {', '.join(f'{v:g}' for v in c.velocities)}"
-                    for c in candidates[:1] if c.standard_error is None]
+    if tolerance.relative:  # a base without a calibrated spread cannot predict the standard error
+        spreadless = [c for c in candidates if c.standard_error is None]
+        if spreadless:
+            reasons.append(f"{spreadless[0].base} has no sample spread at v/c = "
+                           + ", ".join(f"{v:g}" for v in spreadless[0].velocities))
         candidates = [c for c in candidates if c.standard_error is not None]
         common |= {"samples": samples}
     if not candidates:
@@ -286,7 +289,8 @@ def _base_candidates(scene, base, tunable, error_column, safety, samples=1):
                 f"[{min(r['impact_velocity'] for r in at):g}, {max(r['impact_velocity'] for r in at):g}]")
     if calibrated_temperature > 0:
         spread = sample_spread(at, velocities)
-        error = None if spread is None else spread * math.sqrt(scene.temperature / calibrated_temperature) / math.sqrt(samples)
+        error = (None if spread is None
+                 else spread * math.sqrt(scene.temperature / calibrated_temperature) / math.sqrt(samples))
         return [c._replace(standard_error=error)
                 for c in _thermal_candidates(scene.spec, base, at, velocities, calibrated_temperature, safety)]
     found = []

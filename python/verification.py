@@ -76,7 +76,7 @@ def paper_error(record):
     if digest != choice.get("calibration_sha256"):
         return 0.0
     spec = models.get(record.model)
-    column = tolerance.parse_tolerance(f"{choice['measure']}={choice['tolerance']!r}").column
+    column = tolerance.Tolerance(choice["measure"], choice["tolerance"]).column
     errors = [r[column] for r in rows if r["base"] == choice["base"]
               and r["temperature"] == (choice.get("calibrated_temperature") or 0.0)
               and r["impact_velocity"] in choice.get("calibrated_velocities", [])

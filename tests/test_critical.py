@@ -52,3 +52,24 @@ def test_tasaki_ratio_scales_with_square_root_of_mass_and_temperature():
     assert critical.tasaki_ratio(1.0, 0.01, 0.02, 1459) == 0.0
     ratio = critical.tasaki_ratio(1.01, 0.002, 0.02, 1459)
     assert ratio == pytest.approx(1459 * 0.01 * 0.002 / math.sqrt(1459 * 0.02))
+
+
+def test_the_step_bias_check_holds_each_relative_bound_against_the_standard_error_its_samples_show():
+    """Only samples chosen by standard_error=F are checked: their bias bound against F x the
+    standard error of their own mean (here 0.0145: 1e-3 is within 0.25 of it, 5e-3 is not)."""
+    from diskimpact.analysis import temperature
+
+    def samples(velocity, bias, tolerance="standard_error=0.25"):
+        return [{"model": "A", "temperature": 0.03, "impact_velocity": velocity, "tag_role": "sample",
+                 "tolerance": tolerance, "cor": cor, "predicted_error": bias, "dt": 0.0064,
+                 "standard_error_predicted": 4e-3} for cor in (0.9, 0.95, 0.93)]
+
+    rows = samples(0.1, 1e-3) + samples(0.2, 5e-3) + samples(0.3, 1e-3, tolerance="cor=0.001")
+    rows.append({"model": "A", "temperature": 0.0, "impact_velocity": 0.1, "tag_role": "reference",
+                 "tolerance": "cor=0.001", "cor": 0.96, "predicted_error": 1e-4, "dt": 0.01})
+    check = temperature.step_bias_check(rows)
+    assert check["count"] == 2 and check["within"] == 1
+    first, second = check["points"]
+    assert first["standard_error"] == pytest.approx(np.std([0.9, 0.95, 0.93], ddof=1) / math.sqrt(3))
+    assert first["within"] and not second["within"] and first["fraction"] == 0.25
+    assert check["largest_bias_over_standard_error"] == pytest.approx(5e-3 / first["standard_error"])
