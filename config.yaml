@@ -83,6 +83,7 @@ profiles:
       velocities: [0.03, 0.045, 0.06, 0.075, 0.09, 0.105, 0.12, 0.14, 0.16, 0.18, 0.2, 0.225, 0.25, 0.3]
       low_velocities: [0.002, 0.005, 0.01]
       samples: 10
+      samples_per_job: 5           # two jobs a point: none runs for more than 3 min (0.002c, T = 0.05: 229 s in one)
       models:
         - {model: A, radius: 20, thermal: {dt: 3.2e-3, tolerance: null}}   # see below
         - {model: L, radius: 20, temperatures: [0.03, 0.05]}   # A's network, linear springs: can it lose the COR without plasticity?

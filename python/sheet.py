@@ -142,6 +142,24 @@ def row_name(fields, seeds=None):
     return "_".join(parts)
 
 
+def seed_parts(seeds, per_job=None):
+    """The jobs that run a sample group's seeds: runs of consecutive seeds of at most `per_job`,
+    as even as their count allows (10 seeds by 4: 4, 3, 3); None: one job for all."""
+    seeds = tuple(seeds)
+    if per_job is None or per_job >= len(seeds):
+        return [seeds]
+    if per_job < 1:
+        raise SceneError(f"config: samples_per_job must be at least 1, got {per_job}")
+    jobs = -(-len(seeds) // per_job)
+    size, extra = divmod(len(seeds), jobs)
+    parts, start = [], 0
+    for number in range(jobs):
+        end = start + size + (number < extra)
+        parts.append(seeds[start:end])
+        start = end
+    return parts
+
+
 def expand(entry):
     """One entry -> a dict per combination of its list values (in the entry's order)."""
     plain = {k: v for k, v in entry.items() if k not in ("vary", "thermal", "tolerance", "temperatures")}

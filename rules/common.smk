@@ -6,7 +6,7 @@ import sys
 from diskimpact import models, paths
 from diskimpact.checkout import settle
 from diskimpact.invalid_records import marks
-from diskimpact.sheet import build_sheet
+from diskimpact.sheet import build_sheet, seed_parts
 from diskimpact.workflow_config import check_folder, results_folder
 
 if config["profile"] not in config["profiles"]:
@@ -29,6 +29,8 @@ CALIBRATION_TABLE = check_folder(CALIBRATION.get("table", paths.CALIBRATION_TABL
 # One row per impact or per sample group, every scene checked against the model registry.
 SHEET = build_sheet(PROFILE, CALIBRATION_TABLE)
 SEEDS = list(range(1, PROFILE["temperature_sweep"]["samples"] + 1))
+# The jobs of one sample group: all its seeds, or runs of at most samples_per_job of them.
+SEED_PARTS = seed_parts(SEEDS, PROFILE["temperature_sweep"].get("samples_per_job"))
 
 # Each path pattern, once (diskimpact.paths). An impact writes its record, its series and its final configuration.
 RUN = paths.RUN.format(out=OUT, study="{study}", name="{name}")

@@ -196,6 +196,7 @@ $defs:
           velocities: {$ref: "#/$defs/velocities"}
           low_velocities: {$ref: "#/$defs/velocities"}
           samples: {type: integer, minimum: 2, maximum: 1000}
+          samples_per_job: {type: integer, minimum: 1, maximum: 1000}   # a point's samples in jobs of at most this many (default: one job)
           models: {$ref: "#/$defs/entries"}
           tolerance: {$ref: "#/$defs/tolerance"}
           deformed_example:

@@ -163,6 +163,7 @@ def test_model_b_wall_decay_outside_its_limits_exits_2(tmp_path, no_runs, capsys
     dict(model="B", impact_velocity=0.1, modes=10),
     dict(model="B", impact_velocity=0.01, modes=10),
     dict(model="L", impact_velocity=0.05, radius=5, dt=0.0064),
+    dict(model="A", impact_velocity=0.02, radius=5, dt=0.0064, temperature=0.03, seed=2),   # its approach through the thermal room
 ])
 def test_the_step_estimate_stays_below_the_steps_a_run_takes(scene):
     from diskimpact.runner import run_impact

@@ -112,6 +112,16 @@ def test_a_thermal_start_that_outlasts_max_steps_is_refused(monkeypatch):
         scene(temperature=0.01, max_steps=100)
 
 
+def test_a_thermal_disk_whose_approach_outlasts_max_steps_is_refused():
+    # the default start: 3 sqrt(T) d0 of room above the reach, flown at exactly v
+    approach = start_gap.approach_steps(0.04, 0.01, 0.0064)
+    assert approach == pytest.approx(3 * 0.2 / (0.01 * 0.0064))
+    with pytest.raises(SceneError, match="cannot be placed within max_steps = 9000: it starts 3 sqrt"):
+        scene(temperature=0.04, impact_velocity=0.01, dt=0.0064, max_steps=9000)
+    scene(temperature=0.04, impact_velocity=0.01, dt=0.0064, max_steps=20000)   # room enough
+    assert start_gap.approach_steps(0.0, 0.01, 0.0064) == 0 == start_gap.approach_steps(0.04, 0.01, 0.0064, 10.0)
+
+
 def test_a_step_beyond_the_stability_limit_stops_with_an_error():
     with pytest.raises(InstabilityError):
         run_impact(scene(dt=1.0, max_steps=2000))   # omega_max dt = 3 > 2: velocity Verlet blows up

@@ -143,3 +143,15 @@ def test_entries_the_analysis_could_not_tell_apart_are_refused(profiles, study, 
     quick[study][key] = entries
     with pytest.raises(SceneError, match=message):
         build_sheet(quick)
+
+
+def test_seed_parts_split_a_group_into_even_runs_of_consecutive_seeds():
+    from diskimpact.sheet import seed_parts
+
+    seeds = tuple(range(1, 11))
+    assert seed_parts(seeds) == [seeds] == seed_parts(seeds, 10) == seed_parts(seeds, 12)
+    assert seed_parts(seeds, 5) == [(1, 2, 3, 4, 5), (6, 7, 8, 9, 10)]
+    assert seed_parts(seeds, 4) == [(1, 2, 3, 4), (5, 6, 7), (8, 9, 10)]
+    assert seed_parts(seeds, 1) == [(seed,) for seed in seeds]
+    with pytest.raises(SceneError, match="samples_per_job"):
+        seed_parts(seeds, 0)

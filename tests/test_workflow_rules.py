@@ -44,9 +44,17 @@ def shell_commands():
 
 
 def rule_names():
-    """Every rule the Snakefile and rules/*.smk declare (what `snakemake --list-rules` lists)."""
+    """Every rule the Snakefile and rules/*.smk declare (what `snakemake --list-rules` lists); a
+    rule made in a loop (`rule:` with `name: f"samples{suffix}"`) once, by its stem."""
     for path in [ROOT / "Snakefile", *sorted((ROOT / "rules").glob("*.smk"))]:
-        yield from re.findall(r"^(?:local)?rule (\w+):", path.read_text(), re.M)
+        text = path.read_text()
+        yield from re.findall(r"^(?:local)?rule (\w+):", text, re.M)
+        yield from re.findall(r'^\s+rule:\s+name:\s+f"(\w+)\{suffix\}"', text, re.M)
+
+
+def rule_stem(name):
+    """A job's rule by its stem: samples_s1_5 (one part of a sample group's seeds) is samples."""
+    return re.sub(r"_s\d+_\d+$", "", name)
 
 
 def test_every_shell_argument_is_quoted_or_known_safe():
@@ -63,8 +71,9 @@ def test_every_shell_argument_is_quoted_or_known_safe():
 def test_the_paper_profile_plans_every_impact_and_figure(workflow, tmp_path):
     # the quick profile's plan: tests/test_checkout.py (a fresh clone's), conftest.quick_results (run)
     counts = job_counts(workflow.snakemake("-n", "--config", "profile=paper", f"results={tmp_path}").stdout)
-    assert counts["impact"] > 0 and counts["samples"] > 0
-    assert "figure1" in counts
+    assert counts["impact"] > 0 and "figure1" in counts
+    # config.yaml: samples_per_job 5, so each group of 10 samples runs as two jobs
+    assert counts["samples_s1_5"] == counts["samples_s6_10"] > 0 and "samples" not in counts
 
 
 # The cluster path: the slurm profile plans every rule with a runtime and a memory (the deck
@@ -78,6 +87,6 @@ def test_the_slurm_profile_plans_every_rule_with_a_runtime_and_a_memory(workflow
     jobs = dry_run_jobs(result.stdout, "resources:")
     names = list(rule_names())
     assert len(names) == len(set(names)) >= 20
-    assert {rule for rule, _ in jobs} == set(names)
+    assert {rule_stem(rule) for rule, _ in jobs} == set(names)
     missing = sorted({rule for rule, resources in jobs if not ("runtime=" in resources and "mem_mb=" in resources)})
     assert missing == []

@@ -61,17 +61,29 @@ class SpringNetworkModel(Model):
         return record.settings["n_points"], "point-steps"
 
     def validate(self, scene):
-        """A thermal disk runs free for FREE_RUN_TIME before it is placed (start_gap): refuse a
-        max_steps that would end the run before its flight begins."""
+        """A thermal disk starts THERMAL_MARGIN sqrt(T) above the wall's reach, or after a free
+        run of FREE_RUN_TIME (start_gap): refuse a max_steps that its free run or that approach
+        alone would use up, before anything runs."""
         steps = start_gap.free_steps(scene.temperature, scene.dt, scene.sample_every)
         if steps >= scene.max_steps:
             raise SceneError(f"a thermal disk runs free for {steps} steps before it is placed "
                              f"({start_gap.FREE_RUN_TIME:g} sqrt(m/kappa) at dt = {scene.dt:g}), not fewer than "
                              f"max_steps = {scene.max_steps}: raise max_steps or the time step")
+        approach = start_gap.approach_steps(scene.temperature, scene.impact_velocity, scene.dt)
+        if approach >= scene.max_steps:
+            raise SceneError(f"a thermal disk cannot be placed within max_steps = {scene.max_steps}: it starts "
+                             f"{start_gap.THERMAL_MARGIN:g} sqrt(T/T0) = "
+                             f"{start_gap.THERMAL_MARGIN * scene.temperature ** 0.5:.3g} d0 above the wall's reach "
+                             f"(room for its thermal dips), and at v = {scene.impact_velocity!r} c and "
+                             f"dt = {scene.dt!r} that approach alone takes {approach:.3g} steps: raise max_steps, "
+                             "the velocity or the time step")
 
     def step_estimate(self, scene):
-        """Model's estimate plus a thermal disk's free run."""
-        return super().step_estimate(scene) + start_gap.free_steps(scene.temperature, scene.dt, scene.sample_every)
+        """Model's estimate plus a thermal disk's free run or its approach through the room
+        left for its thermal dips (start_gap)."""
+        return (super().step_estimate(scene)
+                + start_gap.free_steps(scene.temperature, scene.dt, scene.sample_every)
+                + start_gap.approach_steps(scene.temperature, scene.impact_velocity, scene.dt))
 
     def run_work(self, scene):
         return site_count(scene.radius), "points"

@@ -37,6 +37,16 @@ def gap_for(impact_velocity, wall_decay, wall_strength, tolerance, temperature=0
             + THERMAL_MARGIN * math.sqrt(temperature))
 
 
+def approach_steps(temperature, impact_velocity, dt, free_time=None):
+    """Steps a thermal disk flies through its THERMAL_MARGIN sqrt(T) of room before it reaches the
+    wall's reach, its centre of mass moving at exactly v (its thermal momentum is zero); 0 at
+    T = 0 or with a free run (free_time > 0: placed by its measured dips instead)."""
+    free_time = FREE_RUN_TIME if free_time is None else free_time
+    if temperature <= 0 or free_time > 0:
+        return 0.0
+    return THERMAL_MARGIN * math.sqrt(temperature) / (impact_velocity * dt)
+
+
 def free_steps(temperature, dt, every, free_time=None):
     """Steps of a thermal disk's free run: free_time (default FREE_RUN_TIME, read at each call)
     rounded up to whole samples; 0 at T = 0 or for a free time of 0 (the old start)."""
