@@ -10,7 +10,7 @@ import numpy as np
 
 HEADER_COUNTS = ("atoms", "bonds", "atom types", "bond types")
 BOX_AXES = ("xlo xhi", "ylo yhi", "zlo zhi")
-SECTION_COLUMNS = {"Masses": 2, "Atoms": 6, "Bonds": 4}  # atom_style bond: id molecule type x y z
+SECTION_COLUMNS = {"Masses": 2, "Bond Coeffs": 3, "Atoms": 6, "Bonds": 4}  # atom_style bond: id molecule type x y z
 
 
 class DataFileError(ValueError):
@@ -39,13 +39,15 @@ def write_configuration_data(path, configuration, title):
                       configuration.radius)
 
 
-def write_lammps_data(path, positions, bonds, header, radius):
-    """Points (N, 2) and bonds (M, 2) as a LAMMPS data file, one atom and one bond type."""
-    Path(path).write_text(lammps_data_text(positions, bonds, header, radius))
+def write_lammps_data(path, positions, bonds, header, radius, springs=None):
+    """Points (N, 2) and bonds (M, 2) as a LAMMPS data file, one atom type; springs: see lammps_data_text."""
+    Path(path).write_text(lammps_data_text(positions, bonds, header, radius, springs))
 
 
-def lammps_data_text(positions, bonds, header, radius):
-    """The text of write_lammps_data's file."""
+def lammps_data_text(positions, bonds, header, radius, springs=None):
+    """The text of write_lammps_data's file. springs: None (one bond type, no coefficients: the
+    deck or the reader sets them) or (types (M,) 1-based, [(K, r0)] per type), written as the
+    `Bond Coeffs # harmonic` section that bond_style harmonic reads with the data file."""
     low = positions.min(axis=0) if len(positions) else np.zeros(2)
     high = positions.max(axis=0) if len(positions) else np.zeros(2)
     half_width = max(1.5 * radius + 5.0, float(np.max(np.abs(positions[:, 0]), initial=0.0)) + 1.0)
@@ -55,7 +57,7 @@ def lammps_data_text(positions, bonds, header, radius):
         f"{len(positions)} atoms",
         f"{len(bonds)} bonds",
         "1 atom types",
-        "1 bond types",
+        f"{1 if springs is None else len(springs[1])} bond types",
         "",
         f"{-half_width:.1f} {half_width:.1f} xlo xhi",
         f"{min(-2.0, float(low[1]) - 1.0):.1f} {max(2.0 * radius + 10.0, float(high[1]) + 1.0):.1f} ylo yhi",
@@ -65,15 +67,20 @@ def lammps_data_text(positions, bonds, header, radius):
         "",
         "1 1.0",
         "",
-        "Atoms # bond",
-        "",
     ]
+    if springs is not None:
+        lines += ["Bond Coeffs # harmonic", ""]
+        lines += [f"{n} {k!r} {r0!r}" for n, (k, r0) in enumerate(springs[1], 1)]
+        lines += [""]
+    lines += ["Atoms # bond", ""]
     # as Python numbers (tolist), which format four times faster than numpy's, to the same text
     points = np.asarray(positions, dtype=float).tolist()
     lines += [f"{n} 1 1 {x:.15g} {y:.15g} 0.0" for n, (x, y) in enumerate(points, 1)]
     if len(bonds):
         lines += ["", "Bonds", ""]
-        lines += [f"{n} 1 {i} {j}" for n, (i, j) in enumerate((np.asarray(bonds, dtype=np.int64) + 1).tolist(), 1)]
+        types = [1] * len(bonds) if springs is None else np.asarray(springs[0], dtype=np.int64).tolist()
+        lines += [f"{n} {t} {i} {j}" for n, (t, (i, j))
+                  in enumerate(zip(types, (np.asarray(bonds, dtype=np.int64) + 1).tolist()), 1)]
     return "\n".join(lines) + "\n"
 
 
@@ -106,10 +113,11 @@ def _split(lines):
         words = text.split("#", 1)[0].split()
         if not words:
             continue
-        if len(words) == 1 and words[0] in SECTION_COLUMNS:
-            if words[0] in sections:
-                raise _DataProblem(f"line {number}: a second {words[0]} section")
-            current = sections[words[0]] = []
+        if " ".join(words) in SECTION_COLUMNS:
+            name = " ".join(words)
+            if name in sections:
+                raise _DataProblem(f"line {number}: a second {name} section")
+            current = sections[name] = []
         elif current is not None:
             current.append((number, words))
         else:
@@ -136,7 +144,10 @@ def _contents(header, sections):
     if missing:
         raise _DataProblem(f"the header lacks its '{missing[0]}' line")
     box = tuple(_bounds(*header[axis]) for axis in BOX_AXES)
-    for name, count in (("Atoms", counts["atoms"]), ("Bonds", counts["bonds"]), ("Masses", counts["atom types"])):
+    checked = [("Atoms", counts["atoms"]), ("Bonds", counts["bonds"]), ("Masses", counts["atom types"])]
+    if "Bond Coeffs" in sections:
+        checked.append(("Bond Coeffs", counts["bond types"]))
+    for name, count in checked:
         found = sections.get(name, [])
         if len(found) != count:
             raise _DataProblem(f"{name}: {len(found)} lines, the header says {count}")

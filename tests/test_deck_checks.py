@@ -3,9 +3,11 @@ spaces, and the same COR under MPI (the cluster path)."""
 
 from pathlib import Path
 import shutil
+import re
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from diskimpact.cli import main
@@ -89,3 +91,26 @@ def test_the_deck_under_mpi_gives_the_serial_cor(tmp_path, temperature):
             assert "2 by 1 by 1 MPI processor grid" in output
     assert results["mpi"][1] == results["serial"][1]
     assert results["mpi"][0] == pytest.approx(results["serial"][0], abs=1e-8)
+
+
+def test_a_random_networks_data_file_gives_each_spring_its_rest_length(tmp_path):
+    # the deck's data file carries K and r0 per bond type: the random disk starts stress-free
+    from diskimpact.model_a.deck_files import disk_springs, write_disk_data
+    from diskimpact.network.random_network import random_lattice_disk
+
+    disk = random_lattice_disk(6, 3)
+    types, coefficients = disk_springs(disk)
+    assert len(coefficients) == len(np.unique(disk.rest_lengths)) > 1
+    assert np.array_equal(np.array([r0 for _, r0 in coefficients])[types - 1], disk.rest_lengths)
+    write_disk_data(tmp_path / "random.data", disk)
+    from diskimpact.lammps_data import read_lammps_data
+
+    assert np.array_equal(read_lammps_data(tmp_path / "random.data").bonds, disk.bonds)
+    commands = (f"units lj\ndimension 2\natom_style bond\nboundary f f p\nbond_style harmonic\n"
+                f"read_data {tmp_path / 'random.data'}\ncomm_modify cutoff 3.0\nthermo_style custom step pe ebond\n"
+                "variable e equal ebond\nrun 0\nprint \"EBOND $(v_e:%.6e)\"\n")
+    (tmp_path / "in.check").write_text(commands)
+    run = subprocess.run([str(LMP), "-in", str(tmp_path / "in.check"), "-log", "none"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
+    energy = float(re.search(r"EBOND (\S+)", run.stdout).group(1))
+    assert abs(energy) < 1e-20

@@ -87,7 +87,8 @@ def test_the_disk_data_file_is_the_same_made_or_cached(cache, tmp_path):
     disk = build_disk(5, 0.0)
     made = tmp_path / "made.data"
     write_lammps_data(made, disk.positions + [0.0, disk.rim_depth], disk.bonds,
-                      f"diskimpact model A disk, R = 5 d0, {disk.n_points} mass points", 5)
+                      f"diskimpact model A disk, R = 5 d0, {disk.n_points} mass points", 5,
+                      deck_files.disk_springs(disk))
     for name in ("first.data", "second.data"):
         deck_files.write_disk_data(tmp_path / name, disk)
         assert (tmp_path / name).read_bytes() == made.read_bytes()

@@ -6,7 +6,7 @@ import shlex
 
 import numpy as np
 
-from .. import defaults, lammps_data
+from .. import defaults, lammps_data, units
 from ..text_cache import cached_text
 from .deck import deck_word
 
@@ -24,10 +24,22 @@ def write_disk_data(path, disk):
     """
     positions = disk.positions + np.array([0.0, disk.rim_depth])
     header = f"diskimpact model A disk, R = {disk.radius} d0, {disk.n_points} mass points"
-    text = cached_text("disk-data", [_digest(positions), _digest(disk.bonds), header, disk.radius],
-                       lambda: lammps_data.lammps_data_text(positions, disk.bonds, header, disk.radius),
+    springs = disk_springs(disk)
+    text = cached_text("disk-data", [_digest(positions), _digest(disk.bonds), _digest(springs[0]),
+                                     repr(springs[1]), header, disk.radius],
+                       lambda: lammps_data.lammps_data_text(positions, disk.bonds, header, disk.radius, springs),
                        lammps_data.__file__)
     Path(path).write_text(text)
+
+
+def disk_springs(disk):
+    """(bond types (M,), [(K, r0)] per type) of `disk`'s harmonic springs, K = kappa/2: one type
+    at d0 for the triangular lattice, one per distinct rest length otherwise (disk.rest_lengths)."""
+    rest = getattr(disk, "rest_lengths", None)
+    if rest is None:
+        return np.ones(len(disk.bonds), dtype=np.int64), [(units.LAMMPS_BOND_K, 1.0)]
+    lengths, types = np.unique(np.asarray(rest, dtype=float), return_inverse=True)
+    return types.astype(np.int64) + 1, [(units.LAMMPS_BOND_K, float(r0)) for r0 in lengths]
 
 
 def _digest(array):

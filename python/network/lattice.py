@@ -17,11 +17,13 @@ SITE_AREA = math.sqrt(3.0) / 2.0  # d0^2 per site
 
 @dataclass(frozen=True)
 class LatticeDisk:
-    """Sites (N, 2) in d0 centred on a site at the origin, bonds (M, 2) as 0-based index pairs."""
+    """Sites (N, 2) in d0 centred on a site at the origin, bonds (M, 2) as 0-based index pairs;
+    rest_lengths (M,) in d0, or None: every bond's rest length is d0 (the triangular lattice)."""
 
     radius: int
     positions: np.ndarray
     bonds: np.ndarray
+    rest_lengths: np.ndarray | None = None
 
     @property
     def n_points(self):

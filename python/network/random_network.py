@@ -23,7 +23,7 @@ import math
 import numpy as np
 from scipy.spatial import Delaunay
 
-from .lattice import SITE_AREA
+from .lattice import SITE_AREA, LatticeDisk
 
 MIN_SPACING = 0.7375   # d0: the interior's minimum distance (the lattice's density, 2/sqrt(3) d0^-2)
 RIM_SPACING = 1.0      # d0: the rim points' arc spacing, the lattice's spacing at the same density
@@ -122,6 +122,12 @@ def delaunay_bonds(positions, max_bond=MAX_BOND):
         raise NetworkBuildError(f"a Delaunay bond of {lengths[longest]:.3g} d0 (points {edges[longest].tolist()}) "
                                 f"is longer than the {max_bond:g} d0 allowed: the sample left a hole")
     return edges.astype(np.int64), lengths
+
+
+def random_lattice_disk(radius, network_seed):
+    """build_random_disk as a LatticeDisk (its rest lengths kept), what the network models run."""
+    sample = build_random_disk(radius, network_seed)
+    return LatticeDisk(int(radius), sample.positions, sample.bonds, sample.rest_lengths)
 
 
 def build_random_disk(radius, network_seed):
