@@ -24,7 +24,8 @@ import scipy.sparse as sparse
 from scipy.sparse.linalg import splu
 from scipy.spatial import Delaunay
 
-from .random_network import CANDIDATES, MAX_BOND, MIN_SPACING, NetworkBuildError, check_seed
+from .random_network import (CANDIDATES, MAX_BOND, MIN_SPACING, NetworkBuildError, check_seed, grow_saturated,
+                             neighbour_offsets)
 
 
 @dataclass(frozen=True)
@@ -94,34 +95,25 @@ def periodic_poisson_disk(size, spacing, rng, candidates=CANDIDATES):
     grid = -np.ones((cells, cells), dtype=np.int64)
     points = np.zeros((cells * cells, 2))
     count = 0
-    di, dj = np.meshgrid(np.arange(-2, 3), np.arange(-2, 3), indexing="ij")
-    di, dj = di.ravel(), dj.ravel()
+    di, dj = neighbour_offsets()
 
     def place(p):
         nonlocal count
         points[count] = p
         grid[int(p[0] / cell) % cells, int(p[1] / cell) % cells] = count
         count += 1
+        return count - 1
 
-    place(rng.uniform(0.0, size, 2))
-    active = [0]
-    while active:
-        pick = int(rng.integers(len(active)))
-        distance = spacing * np.sqrt(rng.uniform(1.0, 4.0, candidates))
-        angle = rng.uniform(0.0, 2.0 * math.pi, candidates)
-        trial = np.mod(points[active[pick]] + np.column_stack((distance * np.cos(angle), distance * np.sin(angle))),
-                       size)
+    def fits(trial):
         ci, cj = (trial[:, 0] / cell).astype(np.int64), (trial[:, 1] / cell).astype(np.int64)
         near = grid[(ci[:, None] + di) % cells, (cj[:, None] + dj) % cells]
         delta = points[np.maximum(near, 0)] - trial[:, None, :]
         delta -= size * np.round(delta / size)
-        fits = np.all((near < 0) | (np.linalg.norm(delta, axis=2) >= spacing), axis=1)
-        if fits.any():
-            place(trial[int(np.argmax(fits))])
-            active.append(count - 1)
-        else:
-            active[pick] = active[-1]
-            active.pop()
+        return np.all((near < 0) | (np.linalg.norm(delta, axis=2) >= spacing), axis=1)
+
+    place(rng.uniform(0.0, size, 2))
+    grow_saturated(count, spacing, rng, lambda n: points[n], lambda trial: np.mod(trial, size), fits, place,
+                   candidates)
     return points[:count].copy()
 
 

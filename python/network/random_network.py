@@ -51,6 +51,32 @@ def check_seed(network_seed):
         raise NetworkBuildError(f"network_seed must be an integer in 1 .. {MAX_SEED}, got {network_seed!r}")
 
 
+def grow_saturated(first, spacing, rng, point, propose, fits, place, candidates=CANDIDATES):
+    """Bridson's loop, shared by every sample: the points 0 .. first - 1 are active; from a
+    random active point draw `candidates` at distances spacing .. 2 spacing (uniform in area);
+    propose(trial) keeps those in the domain (or wraps them into it), fits(trial) says which keep
+    the spacing from every point, place(p) adds the first that does and returns its index; a
+    point with none is retired. Ends when none is active: the sample is saturated."""
+    active = list(range(first))
+    while active:
+        pick = int(rng.integers(len(active)))
+        distance = spacing * np.sqrt(rng.uniform(1.0, 4.0, candidates))
+        angle = rng.uniform(0.0, 2.0 * math.pi, candidates)
+        trial = propose(point(active[pick]) + np.column_stack((distance * np.cos(angle), distance * np.sin(angle))))
+        fitting = fits(trial)
+        if fitting.any():
+            active.append(place(trial[int(np.argmax(fitting))]))
+        else:
+            active[pick] = active[-1]
+            active.pop()
+
+
+def neighbour_offsets():
+    """The 5 x 5 cells around a cell of side spacing/sqrt(2): all that can hold a point closer than spacing."""
+    di, dj = np.meshgrid(np.arange(-2, 3), np.arange(-2, 3), indexing="ij")
+    return di.ravel(), dj.ravel()
+
+
 def poisson_disk_in_circle(radius, fixed, spacing, rng, candidates=CANDIDATES):
     """Bridson's algorithm inside the circle |r| <= radius - spacing / 2 around the points
     `fixed` (K, 2) already placed: new points, each at least `spacing` from every other point,
@@ -58,9 +84,10 @@ def poisson_disk_in_circle(radius, fixed, spacing, rng, candidates=CANDIDATES):
     cell = spacing / math.sqrt(2.0)   # at most one point per cell
     cells = int(math.ceil(2.0 * radius / cell)) + 5
     grid = -np.ones((cells, cells), dtype=np.int64)
-    capacity = len(fixed) + int(4.0 * radius**2 / cell**2) + 1
-    points = np.zeros((capacity, 2))
+    points = np.zeros((len(fixed) + int(4.0 * radius**2 / cell**2) + 1, 2))
     count = 0
+    di, dj = neighbour_offsets()
+    limit = radius - 0.5 * spacing
 
     def cells_of(p):
         return ((p[..., 0] + radius) / cell).astype(np.int64) + 2, ((p[..., 1] + radius) / cell).astype(np.int64) + 2
@@ -70,29 +97,18 @@ def poisson_disk_in_circle(radius, fixed, spacing, rng, candidates=CANDIDATES):
         points[count] = p
         grid[cells_of(p)] = count
         count += 1
+        return count - 1
 
-    for p in np.asarray(fixed, dtype=float):
-        place(p)
-    active = list(range(count))
-    limit = radius - 0.5 * spacing
-    di, dj = np.meshgrid(np.arange(-2, 3), np.arange(-2, 3), indexing="ij")
-    di, dj = di.ravel(), dj.ravel()
-    while active:
-        pick = int(rng.integers(len(active)))
-        distance = spacing * np.sqrt(rng.uniform(1.0, 4.0, candidates))
-        angle = rng.uniform(0.0, 2.0 * math.pi, candidates)
-        trial = points[active[pick]] + np.column_stack((distance * np.cos(angle), distance * np.sin(angle)))
-        trial = trial[np.hypot(trial[:, 0], trial[:, 1]) <= limit]
+    def fits(trial):
         ci, cj = cells_of(trial)
         near = grid[ci[:, None] + di, cj[:, None] + dj]                      # (k, 25)
         gaps = np.linalg.norm(points[np.maximum(near, 0)] - trial[:, None, :], axis=2)
-        fits = np.all((near < 0) | (gaps >= spacing), axis=1)
-        if fits.any():
-            place(trial[int(np.argmax(fits))])
-            active.append(count - 1)
-        else:
-            active[pick] = active[-1]
-            active.pop()
+        return np.all((near < 0) | (gaps >= spacing), axis=1)
+
+    for p in np.asarray(fixed, dtype=float):
+        place(p)
+    grow_saturated(count, spacing, rng, lambda n: points[n],
+                   lambda trial: trial[np.hypot(trial[:, 0], trial[:, 1]) <= limit], fits, place, candidates)
     return points[len(fixed):count].copy()
 
 
