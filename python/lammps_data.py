@@ -113,8 +113,8 @@ def _split(lines):
         words = text.split("#", 1)[0].split()
         if not words:
             continue
-        if " ".join(words) in SECTION_COLUMNS:
-            name = " ".join(words)
+        name = " ".join(words)
+        if name in SECTION_COLUMNS:
             if name in sections:
                 raise _DataProblem(f"line {number}: a second {name} section")
             current = sections[name] = []

@@ -96,9 +96,9 @@ def test_the_deck_under_mpi_gives_the_serial_cor(tmp_path, temperature):
 def test_a_random_networks_data_file_gives_each_spring_its_rest_length(tmp_path):
     # the deck's data file carries K and r0 per bond type: the random disk starts stress-free
     from diskimpact.model_a.deck_files import disk_springs, write_disk_data
-    from diskimpact.network.random_network import random_lattice_disk
+    from diskimpact.network.random_network import build_random_disk
 
-    disk = random_lattice_disk(6, 3)
+    disk = build_random_disk(6, 3)
     types, coefficients = disk_springs(disk)
     assert len(coefficients) == len(np.unique(disk.rest_lengths)) > 1
     assert np.array_equal(np.array([r0 for _, r0 in coefficients])[types - 1], disk.rest_lengths)

@@ -35,10 +35,9 @@ def write_disk_data(path, disk):
 def disk_springs(disk):
     """(bond types (M,), [(K, r0)] per type) of `disk`'s harmonic springs, K = kappa/2: one type
     at d0 for the triangular lattice, one per distinct rest length otherwise (disk.rest_lengths)."""
-    rest = getattr(disk, "rest_lengths", None)
-    if rest is None:
+    if disk.rest_lengths is None:
         return np.ones(len(disk.bonds), dtype=np.int64), [(units.LAMMPS_BOND_K, 1.0)]
-    lengths, types = np.unique(np.asarray(rest, dtype=float), return_inverse=True)
+    lengths, types = np.unique(np.asarray(disk.rest_lengths, dtype=float), return_inverse=True)
     return types.astype(np.int64) + 1, [(units.LAMMPS_BOND_K, float(r0)) for r0 in lengths]
 
 

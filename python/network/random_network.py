@@ -17,13 +17,12 @@ MIN_SPACING is chosen so that the disk has the triangular lattice's number densi
 so the same mass at the same R (how close: tests/test_random_network.py, docs/models.md).
 """
 
-from dataclasses import dataclass
 import math
 
 import numpy as np
 from scipy.spatial import Delaunay
 
-from .lattice import SITE_AREA, LatticeDisk
+from .lattice import LatticeDisk, triangles_from_bonds
 
 MIN_SPACING = 0.7375   # d0: the interior's minimum distance (the lattice's density, 2/sqrt(3) d0^-2)
 RIM_SPACING = 1.0      # d0: the rim points' arc spacing, the lattice's spacing at the same density
@@ -34,15 +33,6 @@ CANDIDATES = 30        # Bridson's candidates per active point
 
 class NetworkBuildError(ValueError):
     """A random network that cannot be built as asked (a long bond, a disk too small)."""
-
-
-@dataclass(frozen=True)
-class NetworkSample:
-    """Points (N, 2) in d0 and Delaunay bonds (M, 2) with their rest lengths (M,), d0."""
-
-    positions: np.ndarray
-    bonds: np.ndarray
-    rest_lengths: np.ndarray
 
 
 def check_seed(network_seed):
@@ -140,26 +130,20 @@ def delaunay_bonds(positions, max_bond=MAX_BOND):
     return edges.astype(np.int64), lengths
 
 
-def random_lattice_disk(radius, network_seed):
-    """build_random_disk as a LatticeDisk (its rest lengths kept), what the network models run."""
-    sample = build_random_disk(radius, network_seed)
-    return LatticeDisk(int(radius), sample.positions, sample.bonds, sample.rest_lengths)
-
-
 def build_random_disk(radius, network_seed):
-    """The random network disk of `radius` (d0) for `network_seed`: a NetworkSample, its points
-    about the disk's centre. NetworkBuildError for a radius that leaves no interior."""
+    """The random network disk of `radius` (d0) for `network_seed`: a LatticeDisk with its
+    Delaunay bonds' rest lengths, its points about the disk's centre. NetworkBuildError for a
+    radius that leaves no interior."""
     if not isinstance(radius, (int, np.integer)) or radius < 3:
         raise NetworkBuildError(f"a random disk needs radius >= 3 d0 (an integer), got {radius!r}")
     positions = disk_points(int(radius), network_seed)
     bonds, lengths = delaunay_bonds(positions)
-    return NetworkSample(positions, bonds, lengths)
+    return LatticeDisk(int(radius), positions, bonds, lengths)
 
 
 def smallest_angles(positions, bonds):
-    """Each Delaunay triangle's smallest angle, degrees (the sliver check)."""
-    triangulation = Delaunay(positions)
-    corners = positions[triangulation.simplices]
+    """The smallest angle of each triangle of the network's bonds, degrees (the sliver check)."""
+    corners = positions[triangles_from_bonds(bonds, positions)]
     angles = []
     for k in range(3):
         a, b, c = corners[:, k], corners[:, (k + 1) % 3], corners[:, (k + 2) % 3]
@@ -167,8 +151,3 @@ def smallest_angles(positions, bonds):
         cosine = np.sum(u * w, axis=1) / (np.linalg.norm(u, axis=1) * np.linalg.norm(w, axis=1))
         angles.append(np.degrees(np.arccos(np.clip(cosine, -1.0, 1.0))))
     return np.min(angles, axis=0)
-
-
-def lattice_density():
-    """The triangular lattice's number density, d0^-2 (2/sqrt(3))."""
-    return 1.0 / SITE_AREA
