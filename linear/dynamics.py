@@ -16,6 +16,7 @@ import math
 import numpy as np
 
 from ..errors import ContactNotOverError, InstabilityError
+from ..network import disks
 from ..network.start_gap import THERMAL_MARGIN, free_steps, gap_for, wall_reach
 from ..trajectory import DumpWriter, box_around
 from .stiffness import spring_energy, stiffness_matrix
@@ -55,14 +56,16 @@ def run(disk, scene, trajectory=None):
 
     trajectory: a diskimpact.trajectory.TrajectoryRequest: every site is written to its dump at
     step 0, every trajectory.every steps and at the end (result["frames"] counts them)."""
-    v, a, v0 = scene.impact_velocity, scene.wall_decay, scene.wall_strength
+    # lattice units: the scene's v/c and T/T0 times its network's c and m c^2 (network.disks)
+    v, temperature = disks.lattice_velocity(scene), disks.lattice_temperature(scene)
+    a, v0 = scene.wall_decay, scene.wall_strength
     dt, every = scene.dt, scene.sample_every
     reach = wall_reach(v, a, v0, scene.gap_tolerance)
-    free = free_steps(scene.temperature, dt, every)
+    free = free_steps(temperature, dt, every)
     if free:
         rest = disk.positions.copy()
         stiffness = stiffness_matrix(rest, disk.bonds)
-        x, velocity, excursion = _free_run(rest, stiffness, thermal_velocities(rest, scene.temperature, scene.seed),
+        x, velocity, excursion = _free_run(rest, stiffness, thermal_velocities(rest, temperature, scene.seed),
                                            dt, every, free)
         depth = float(rest[:, 1].mean() - rest[:, 1].min())
         shift = np.array([0.0, reach + depth + excursion - float(x[:, 1].mean())])
@@ -71,13 +74,13 @@ def run(disk, scene, trajectory=None):
         gap = float(x[:, 1].min())
     else:
         excursion, depth = 0.0, 0.0
-        gap = gap_for(v, a, v0, scene.gap_tolerance, scene.temperature)
+        gap = gap_for(v, a, v0, scene.gap_tolerance, temperature)
         rest = disk.positions + np.array([0.0, gap - disk.positions[:, 1].min()])
         stiffness = stiffness_matrix(rest, disk.bonds)
         x = rest.copy()
         velocity = np.zeros_like(x)
-        if scene.temperature > 0:
-            velocity += thermal_velocities(rest, scene.temperature, scene.seed)
+        if temperature > 0:
+            velocity += thermal_velocities(rest, temperature, scene.seed)
     velocity[:, 1] -= v
     n = len(x)
     # the sites the wall acts on: all (model A's wall) or the rim, those with fewer than 6 bonds
@@ -85,7 +88,7 @@ def run(disk, scene, trajectory=None):
     threshold = scene.gap_tolerance * 0.5 * v * v
     start_height = float(x[:, 1].mean())
     # a thermal disk's contact is over once its centre is back where the old start put it
-    clear = start_height if not free else reach + depth + THERMAL_MARGIN * math.sqrt(scene.temperature)
+    clear = start_height if not free else reach + depth + THERMAL_MARGIN * math.sqrt(temperature)
 
     def forces(positions):
         spring = -(stiffness @ (positions - rest).ravel()).reshape(n, 2)

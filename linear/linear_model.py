@@ -4,8 +4,9 @@ import sys
 
 from ..errors import ValidityError
 from ..models import Knob, RunCost, SceneError
-from ..network.lattice import build_disk
-from ..network.network_model import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
+from ..network import disks
+from ..network.network_model import LATTICE, LATTICE_ANGLE, NETWORK_SEED, RADIUS, SpringNetworkModel, \
+    lattice_trajectory, network_result
 from ..trajectory import TrajectoryError
 
 FORMS = ("verlet", "modes")
@@ -30,6 +31,8 @@ class LinearLatticeModel(SpringNetworkModel):
     knobs = (
         RADIUS,
         LATTICE_ANGLE,
+        LATTICE,
+        NETWORK_SEED,
         Knob("wall_sites", "all", "", "all: the wall acts on every site (model A's); rim: on the sites "
              "with fewer than 6 bonds only (model B's wall acts on its rim)", str, choices=("all", "rim")),
         Knob("form", "verlet", "", "verlet: velocity Verlet in real space, sparse (any T, any size); modes: "
@@ -47,7 +50,7 @@ class LinearLatticeModel(SpringNetworkModel):
         project onto every mode each step)."""
         if scene.form != "modes":
             return super().run_work(scene)
-        rest = build_disk(scene.radius, float(scene.lattice_angle)).positions[:, 1]
+        rest = disks.disk(scene.to_dict()).positions[:, 1]
         window_sites = int(((rest - rest.min()) <= scene.window).sum())
         return window_sites * (2 * len(rest) - 3), "window site-modes"
 
@@ -71,7 +74,9 @@ class LinearLatticeModel(SpringNetworkModel):
         problems = []
         if scene.temperature > 0:
             problems.append("T = 0 (it leaves out the rotation)")
-        if float(scene.lattice_angle) % 30 != 0:
+        if scene.lattice != "triangular":
+            problems.append("the triangular lattice (a random network has no mirror axis)")
+        elif float(scene.lattice_angle) % 30 != 0:
             problems.append("a lattice mirror-symmetric about the vertical (lattice angle a multiple of 30)")
         if scene.radius > MAX_RADIUS:
             problems.append(f"R <= {MAX_RADIUS} d0 (a dense eigendecomposition)")
@@ -93,7 +98,7 @@ class LinearLatticeModel(SpringNetworkModel):
         trajectory: a TrajectoryRequest, written by the Verlet form (the modal form has none)."""
         if trajectory is not None and scene.form == "modes":
             raise TrajectoryError("model L writes a trajectory in form verlet only (the modal form is the check)")
-        disk = build_disk(scene.radius, float(scene.lattice_angle))
+        disk = disks.disk(scene.to_dict())
         if verbose:
             print(f"model L: R = {scene.radius} d0 ({disk.n_points} points), dt = {scene.dt:g}, "
                   f"v = {scene.impact_velocity:g} c, T = {scene.temperature:g} T0: integrating ({scene.form})",

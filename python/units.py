@@ -24,11 +24,13 @@ LATTICE_SOUND_SPEED = math.sqrt(LATTICE_YOUNG / LATTICE_DENSITY)
 # LAMMPS bond_style harmonic is E = K (r - r0)^2, so K = kappa / 2.
 LAMMPS_BOND_K = 0.5
 
-def lattice_time_to_reduced(time, radius):
-    """Lattice time (sqrt(m/kappa)) to t c / R for a disk of `radius` d0."""
-    return time * LATTICE_SOUND_SPEED / radius
+def lattice_time_to_reduced(time, radius, sound_speed=LATTICE_SOUND_SPEED):
+    """Lattice time (sqrt(m/kappa)) to t c / R for a disk of `radius` d0 (c: the network's own,
+    d0 sqrt(kappa/m); the triangular lattice's by default)."""
+    return time * sound_speed / radius
 
 
-def lattice_force_to_reduced(force, radius):
-    """Force in kappa d0 to F / (Y R) for a disk of `radius` d0."""
-    return force / (LATTICE_YOUNG * radius)
+def lattice_force_to_reduced(force, radius, young=LATTICE_YOUNG):
+    """Force in kappa d0 to F / (Y R) for a disk of `radius` d0 (Y: the network's own, kappa;
+    the triangular lattice's by default)."""
+    return force / (young * radius)

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 
 from ..errors import InstabilityError, ModelError
-from ..network import start_gap
+from ..network import disks, start_gap
 
 # LAMMPS errors that mean the dynamics failed rather than the input.
 INSTABILITY_MARKERS = ("inside fix wall", "Lost atoms", "Out of range", "halt condition",
@@ -42,8 +42,8 @@ def deck_variables(scene, datafile, tablefile, out_prefix, trajectory=None):
     dump = {} if trajectory is None else {"trajectory": str(trajectory.every),
                                           "trajectoryfile": deck_word(trajectory.path)}
     return dump | {
-        "v": repr(float(scene.impact_velocity)),
-        "T": repr(float(scene.temperature)),
+        "v": repr(float(disks.lattice_velocity(scene))),     # lattice units: the network's c times v/c
+        "T": repr(float(disks.lattice_temperature(scene))),
         "seed": str(scene.seed),
         "dt": repr(float(scene.dt)),
         "a": repr(float(scene.wall_decay)),

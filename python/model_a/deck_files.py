@@ -89,18 +89,20 @@ def _wall_table_text(wall_decay, wall_strength, points, cutoff):
 
 
 def prepare(settings, data, table):
-    """Write the disk of `settings` (radius, lattice_angle, wall_decay, table_points) to `data` and
-    its wall to `table`; the lines that say so and how to run the deck on them with plain lmp."""
-    from ..network.lattice import build_disk
+    """Write the disk of `settings` (radius, lattice_angle, lattice, network_seed, wall_decay,
+    table_points) to `data` and its wall to `table`; the lines that say so and how to run the deck
+    on them with plain lmp (its -var v in lattice units: v/c times the network's c)."""
+    from ..network import disks
 
-    disk = build_disk(settings["radius"], float(settings["lattice_angle"]))
+    disk = disks.disk(settings)
+    velocity = 0.1 * disks.constants(settings).sound_speed
     write_disk_data(data, disk)
     wall_decay = settings["wall_decay"]
     write_wall_table(table, wall_decay, defaults.WALL_STRENGTH_RATIO * wall_decay, settings["table_points"])
     return [f"wrote {data} ({disk.n_points} points, {len(disk.bonds)} bonds) and {table}",
             f"run: lmp -in lammps_inputs/impact_A.lmp -var datafile {_deck_argument(data)} "
             f"-var tablefile {_deck_argument(table)} -var a {wall_decay!r} -var ntable {settings['table_points']} "
-            "-var v 0.1"]
+            f"-var v {velocity!r}   # 0.1 c"]
 
 
 def _deck_argument(path):

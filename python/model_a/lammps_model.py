@@ -18,8 +18,9 @@ import numpy as np
 from .. import paths
 from ..errors import ContactNotOverError
 from ..models import Knob, RunCost
-from ..network.lattice import build_disk
-from ..network.network_model import LATTICE_ANGLE, RADIUS, SpringNetworkModel, lattice_trajectory, network_result
+from ..network import disks
+from ..network.network_model import LATTICE, LATTICE_ANGLE, NETWORK_SEED, RADIUS, SpringNetworkModel, \
+    lattice_trajectory, network_result
 from ..network.start_gap import gap_for
 from ..trajectory import frame_steps
 from .deck import deck_variables, run_deck
@@ -44,6 +45,8 @@ class LatticeModel(SpringNetworkModel):
         Knob("table_points", WALL_TABLE_POINTS, "points", "linear wall table on [0, 1] d0", int,
              minimum=10, maximum=10**7),
         LATTICE_ANGLE,
+        LATTICE,
+        NETWORK_SEED,
     )
     inputs = ("lammps_inputs/impact_A.lmp",)
     # benchmarks/run_cost.py: R = 4 to 30 at T = 0 (LAMMPS, its wall table, the sampling in Python)
@@ -65,7 +68,7 @@ class LatticeModel(SpringNetworkModel):
     press_inputs = ("lammps_inputs/static_A.lmp",)
 
     def prepared_files(self, settings, folder):
-        return [Path(folder) / f"disk_R{settings['radius']}.data", Path(folder) / "wall.table"]
+        return [Path(folder) / f"{_disk_name(settings)}.data", Path(folder) / "wall.table"]
 
     def prepare(self, settings, folder):
         from .deck_files import prepare
@@ -90,7 +93,7 @@ class LatticeModel(SpringNetworkModel):
     def run(self, scene, verbose=False, trajectory=None):
         """Run one impact; raises InstabilityError or ContactNotOverError (no COR then).
         trajectory: a TrajectoryRequest, the deck's own dump of every site (see the deck)."""
-        disk, datafile = _disk_file(scene.radius, float(scene.lattice_angle))
+        disk, datafile = _disk_file(scene.radius, float(scene.lattice_angle), scene.lattice, scene.network_seed)
         tablefile = _table_file(scene.wall_decay, scene.wall_strength, scene.table_points)
         with tempfile.TemporaryDirectory(prefix="diskimpact-A-") as scratch:
             work = Path(scratch)
@@ -114,12 +117,20 @@ MODEL = LatticeModel()
 
 
 @functools.cache
-def _disk_file(radius, angle):
+def _disk_file(radius, angle, lattice, network_seed):
     """(LatticeDisk, its data file): built and written once per process and disk."""
-    disk = build_disk(radius, angle)
-    path = _input_folder() / f"disk_R{radius}_rot{angle!r}.data"
+    settings = {"radius": radius, "lattice_angle": angle, "lattice": lattice, "network_seed": network_seed}
+    disk = disks.disk(settings)
+    path = _input_folder() / f"{_disk_name(settings)}_rot{angle!r}.data"
     write_disk_data(path, disk)
     return disk, path
+
+
+def _disk_name(settings):
+    """disk_R20 (the triangular lattice), disk_R20_random7 (the random network of seed 7)."""
+    if disks.lattice_of(settings) == "random":
+        return f"disk_R{settings['radius']}_random{settings['network_seed']}"
+    return f"disk_R{settings['radius']}"
 
 
 @functools.cache
@@ -156,8 +167,8 @@ def _impact_result(scene, disk, result, series, positions, lammps_version):
                                  "its height with the lowest rest site at the reach"}
         start_units = {"reach": "d0", "excursion": "d0", "free_steps": "steps", "free_time": "sqrt(m / kappa)"}
     else:
-        start = {"gap_formula": gap_for(scene.impact_velocity, scene.wall_decay, scene.wall_strength,
-                                        scene.gap_tolerance, scene.temperature),
+        start = {"gap_formula": gap_for(disks.lattice_velocity(scene), scene.wall_decay, scene.wall_strength,
+                                        scene.gap_tolerance, disks.lattice_temperature(scene)),
                  "contact_over": "v_cm > 0, wall energy below its start level"
                                  + (", centre of mass back at its start height" if scene.temperature > 0 else "")}
         start_units = {"gap_formula": "d0"}

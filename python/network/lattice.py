@@ -128,15 +128,17 @@ def plastic_measures(disk, final_positions, tris=None):
     inverted_triangles  elementary triangles whose orientation flipped: a mass point went
                         through the opposite bond, a change the springs do not undo (the
                         flipped triangle has the same spring energy)
-    max_bond_strain     largest |r - d0| / d0 over the bonds, at the end of the run
+    max_bond_strain     largest |r - r0| / r0 over the bonds at the end of the run (r0: the
+                        bond's rest length, d0 on the triangular lattice)
     shape_residual      RMS distance from the initial disk after the best rigid motion, d0
     tris: the disk's triangles(disk), if already known
     """
     tris = triangles(disk) if tris is None else tris
     flipped = int(np.sum(signed_areas(final_positions, tris) <= 0))
     lengths = bond_lengths(final_positions, disk.bonds)
+    strain = np.abs(lengths - 1.0) if disk.rest_lengths is None else np.abs(lengths / disk.rest_lengths - 1.0)
     return {
         "inverted_triangles": flipped,
-        "max_bond_strain": float(np.max(np.abs(lengths - 1.0))),
+        "max_bond_strain": float(np.max(strain)),
         "shape_residual": rigid_residual(disk.positions, final_positions),
     }

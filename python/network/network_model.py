@@ -1,6 +1,10 @@
-"""What model A and model L share: the triangular spring-network disk as a registered model
-(its size and orientation knobs, units, labels, cost) and the ImpactResult of one run built
-from the time series it sampled, in lattice units (m = kappa = d0 = 1)."""
+"""What model A and model L share: the spring-network disk as a registered model (its size,
+orientation and network knobs, units, labels, cost) and the ImpactResult of one run built
+from the time series it sampled, in lattice units (m = kappa = d0 = 1).
+
+The network is the paper's triangular lattice or a random isotropic network (`lattice`,
+diskimpact.network.disks); a scene's velocity and temperature are in its own network's c and
+m c^2, and its record's times and forces in its own R / c and Y R."""
 
 import numpy as np
 
@@ -10,7 +14,8 @@ from ..models import Knob, Model, SceneError
 from ..record import Configuration, ImpactResult
 from ..trajectory import TrajectorySites
 from .lattice import lattice_indices, plastic_measures, triangles
-from . import start_gap
+from . import disks, start_gap
+from .random_network import MAX_SEED
 
 # The paper's lattice disk (Hayakawa & Kuninaka 2001), in lattice units.
 LATTICE_RADIUS = 20                 # d0; 1459 mass points
@@ -21,6 +26,12 @@ RADIUS = Knob("radius", LATTICE_RADIUS, "d0", "disk radius (20: 1459 points)", i
               maximum=400)
 LATTICE_ANGLE = Knob("lattice_angle", 0.0, "degrees", "lattice turned by this angle (0: a bond along the wall)",
                      minimum=-180, maximum=180)
+LATTICE = Knob("lattice", "triangular", "", "triangular: the paper's lattice (facets, 6-fold); random: a random "
+               "isotropic network (smooth rim; velocities in its own c = 0.991, forces in its own Y R)", str,
+               choices=disks.LATTICES)
+NETWORK_SEED = Knob("network_seed", 1, "1", "lattice random: the seed of its points (another seed, another network)",
+                    int, minimum=1, maximum=MAX_SEED)
+NETWORK_KNOBS = (RADIUS, LATTICE_ANGLE, LATTICE, NETWORK_SEED)
 
 
 def site_count(radius):
@@ -61,9 +72,10 @@ class SpringNetworkModel(Model):
         return record.settings["n_points"], "point-steps"
 
     def validate(self, scene):
-        """A thermal disk starts THERMAL_MARGIN sqrt(T) above the wall's reach, or after a free
+        """The network's own settings (check_network); then: a thermal disk starts THERMAL_MARGIN sqrt(T) above the wall's reach, or after a free
         run of FREE_RUN_TIME (start_gap): refuse a max_steps that its free run or that approach
         alone would use up, before anything runs."""
+        check_network(scene)
         steps = start_gap.free_steps(scene.temperature, scene.dt, scene.sample_every)
         if steps >= scene.max_steps:
             raise SceneError(f"a thermal disk runs free for {steps} steps before it is placed "
@@ -79,18 +91,23 @@ class SpringNetworkModel(Model):
                              "the velocity or the time step")
 
     def step_estimate(self, scene):
-        """Model's estimate plus a thermal disk's free run or its approach through the room
-        left for its thermal dips (start_gap)."""
-        return (super().step_estimate(scene)
+        """Model's estimate (in the network's own c: divided by c in lattice units) plus a
+        thermal disk's free run or its approach through the room left for its thermal dips
+        (start_gap; the same in any unit of velocity)."""
+        return (super().step_estimate(scene) / disks.constants(scene.to_dict()).sound_speed
                 + start_gap.free_steps(scene.temperature, scene.dt, scene.sample_every)
                 + start_gap.approach_steps(scene.temperature, scene.impact_velocity, scene.dt))
 
     def run_work(self, scene):
+        """The triangular disk's sites (a random disk of the same R has as many to 2 %, without a build)."""
         return site_count(scene.radius), "points"
 
     def press(self, settings, loads):
         """The static contact law of the network (diskimpact.network.pressing) with this model's solver."""
         from .pressing import pressings
+
+        if disks.lattice_of(settings) != "triangular":
+            raise SceneError(f"model {self.name}: the static law of lattice {settings['lattice']} is not built yet")
 
         return pressings(self.press_disk, settings, loads)
 
@@ -105,32 +122,52 @@ class SpringNetworkModel(Model):
         raise NotImplementedError
 
 
+def check_network(scene):
+    """SceneError for network settings that do not go together: a random network has no lattice
+    direction to turn (its seed draws another) and no rim of 5-bond sites for wall_sites rim."""
+    if scene.lattice != "random":
+        return
+    if float(scene.lattice_angle) != 0.0:
+        raise SceneError(f"model {scene.model}: lattice random has no lattice direction to turn, got lattice_angle "
+                         f"{scene.lattice_angle!r} (another network_seed draws another network)")
+    if scene.knobs.get("wall_sites", "all") != "all":
+        raise SceneError(f"model {scene.model}: wall_sites {scene.wall_sites} picks the triangular lattice's rim "
+                         "(its sites with fewer than 6 bonds); lattice random takes wall_sites all")
+
+
 def network_result(scene, disk, run, series, final_positions, settings, units, versions=None):
     """The ImpactResult of one run of `disk`.
 
     run: {cor, steps, drift (final, relative)}; series: arrays time, ycm, vcm, ymin (heights
     above the wall), force (on the disk from the wall), drift, in lattice units; settings and
-    units: the model's own, added to those every network run has.
+    units: the model's own, added to those every network run has. Times and forces are
+    reported in the network's own R / c and Y R (disks.constants).
     """
     radius = disk.radius
+    elastic = disks.constants(scene.to_dict())
+    if scene.lattice == "random":  # the constants its units come from (the triangular lattice's: docs/units.md)
+        settings = {"network_young": elastic.young, "network_poisson": elastic.poisson,
+                    "network_density": elastic.density, "network_sound_speed": elastic.sound_speed} | settings
+        units = {"network_young": "kappa", "network_poisson": "1", "network_density": "m / d0^2",
+                 "network_sound_speed": "d0 sqrt(kappa / m)"} | units
     lattice_contact = contact.contact_time(series["time"], series["force"])
     tris = triangles(disk)
     height_of_centre = series["ycm"] - series["ymin"]
     return ImpactResult(
         cor=run["cor"],
-        contact_time=units_.lattice_time_to_reduced(lattice_contact, radius),
+        contact_time=units_.lattice_time_to_reduced(lattice_contact, radius, elastic.sound_speed),
         max_compression=float((disk.rim_depth - series["ycm"]).max()) / radius,
-        max_force=units_.lattice_force_to_reduced(float(series["force"].max()), radius),
+        max_force=units_.lattice_force_to_reduced(float(series["force"].max()), radius, elastic.young),
         energy_drift=run["drift"],
         energy_drift_max=float(np.max(np.abs(series["drift"]))),
         steps=run["steps"],
         series={
-            "time": units_.lattice_time_to_reduced(series["time"], radius),
+            "time": units_.lattice_time_to_reduced(series["time"], radius, elastic.sound_speed),
             "compression": (disk.rim_depth - series["ycm"]) / radius,
             "indentation": (disk.rim_depth - height_of_centre) / radius,
             "rim_gap": series["ymin"] / radius,
-            "force": units_.lattice_force_to_reduced(series["force"], radius),
-            "velocity": series["vcm"] / scene.impact_velocity,
+            "force": units_.lattice_force_to_reduced(series["force"], radius, elastic.young),
+            "velocity": series["vcm"] / disks.lattice_velocity(scene),
             "energy": series["drift"],
         },
         configuration=Configuration(disk.positions, final_positions, disk.bonds, tris, float(radius)),

@@ -20,7 +20,6 @@ so the same mass at the same R (how close: tests/test_random_network.py, docs/mo
 import math
 
 import numpy as np
-from scipy.spatial import Delaunay
 
 from .lattice import LatticeDisk, triangles_from_bonds
 
@@ -118,6 +117,8 @@ def disk_points(radius, network_seed):
 def delaunay_bonds(positions, max_bond=MAX_BOND):
     """The Delaunay edges (M, 2), each once (i < j, sorted), and their lengths (M,), d0;
     NetworkBuildError if one is longer than max_bond."""
+    from scipy.spatial import Delaunay   # here: a run of the triangular lattice loads no SciPy
+
     triangulation = Delaunay(positions)
     simplices = triangulation.simplices
     edges = np.vstack((simplices[:, [0, 1]], simplices[:, [1, 2]], simplices[:, [2, 0]]))

@@ -1,0 +1,110 @@
+"""The `lattice` knob of the spring-network models A and L: which disk a scene builds, the units
+a random network's scene is in (its own c and Y), its plastic measures against its own rest
+lengths, and the settings it refuses (one message, exit 2)."""
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from diskimpact.cli import main
+from diskimpact.network import disks
+from diskimpact.network.elastic import elastic_constants, random_periodic_sample
+from diskimpact.network.lattice import plastic_measures
+from diskimpact.scene import Scene, SceneError
+
+BENCH = Path(__file__).parents[1] / "results" / "bench" / "random_network.json"
+FAST = dict(impact_velocity=0.1, radius=5, dt=6.4e-3)   # runs in well under a second
+
+
+def test_the_default_lattice_is_the_triangular_one_and_random_is_seeded():
+    triangular = disks.disk(Scene(model="A", **FAST).to_dict())
+    assert triangular.n_points == 91 and triangular.rest_lengths is None
+    one = disks.disk(Scene(model="L", lattice="random", network_seed=1, **FAST).to_dict())
+    two = disks.disk(Scene(model="A", lattice="random", network_seed=2, **FAST).to_dict())
+    assert one.rest_lengths is not None and not np.array_equal(one.positions[:5], two.positions[:5])
+    again = disks.disk({"radius": 5, "lattice": "random", "network_seed": 1})
+    assert again is one   # one build per process and disk
+
+
+def test_the_measured_constants_are_the_ones_the_disk_uses():
+    """disks.RANDOM is the benchmark's mean at L = 160 (5 seeds), and a sample measured here
+    (L = 40, two seeds) agrees within three times the benchmark's seed spread at that size."""
+    bench = json.loads(BENCH.read_text())
+    widest = max(bench["constants"], key=lambda entry: entry["size"])
+    mean = {key: np.mean([s["relaxed"][key] for s in widest["samples"]])
+            for key in ("youngs_modulus", "poisson_ratio", "density", "bar_speed")}
+    assert disks.RANDOM.young == pytest.approx(mean["youngs_modulus"], abs=1e-4)
+    assert disks.RANDOM.poisson == pytest.approx(mean["poisson_ratio"], abs=1e-4)
+    assert disks.RANDOM.density == pytest.approx(mean["density"], abs=1e-4)
+    assert disks.RANDOM.sound_speed == pytest.approx(mean["bar_speed"], abs=2e-4)
+    for seed in (1, 2):
+        measured = elastic_constants(random_periodic_sample(40, seed))
+        assert measured.youngs_modulus == pytest.approx(disks.RANDOM.young, abs=0.009)
+        assert measured.poisson_ratio == pytest.approx(disks.RANDOM.poisson, abs=0.0045)
+    assert disks.TRIANGULAR.sound_speed == 1.0 and disks.TRIANGULAR.young == 2 / math.sqrt(3)
+
+
+@pytest.mark.parametrize("model", ["A", "L"])
+def test_a_random_disk_runs_in_its_own_units(model):
+    """Its velocity is v/c of its own c: the centre of mass starts at -v (series velocity -1 in
+    units of the scene's v), and the lattice-unit start is v c; its record says which constants."""
+    scene = Scene(model=model, lattice="random", network_seed=3, **FAST)
+    result = scene.spec.run(scene)
+    assert result.series["velocity"][0] == pytest.approx(-1.0, abs=1e-6)   # the wall has begun to act
+    assert 0.8 < result.cor < 1.0
+    settings = result.settings
+    assert settings["network_sound_speed"] == disks.RANDOM.sound_speed
+    assert settings["network_young"] == disks.RANDOM.young
+    # the contact time is reported in R / c with the network's own c
+    lattice_time = result.results["contact_time_lattice"]
+    assert result.contact_time == pytest.approx(lattice_time * disks.RANDOM.sound_speed / 5, rel=1e-12)
+    assert result.results["max_bond_strain"] < 0.2   # against its own rest lengths
+
+
+def test_the_triangular_disk_has_no_network_settings_in_its_record():
+    scene = Scene(model="A", **FAST)
+    assert not any(key.startswith("network_") for key in scene.spec.run(scene).settings)
+
+
+def test_a_random_disk_at_rest_has_no_bond_strain():
+    """max_bond_strain is |r - r0| / r0 with each bond's own rest length (not d0)."""
+    disk = disks.disk({"radius": 8, "lattice": "random", "network_seed": 1})
+    assert np.ptp(disk.rest_lengths) > 0.5
+    assert plastic_measures(disk, disk.positions)["max_bond_strain"] == 0.0
+    stretched = disk.positions * 1.01
+    assert plastic_measures(disk, stretched)["max_bond_strain"] == pytest.approx(0.01, rel=1e-9)
+
+
+def test_the_step_estimate_counts_the_slower_lattice_velocity():
+    triangular = Scene(model="A", impact_velocity=0.01, radius=20)
+    random = triangular.with_(lattice="random")
+    ratio = random.spec.step_estimate(random) / triangular.spec.step_estimate(triangular)
+    assert ratio == pytest.approx(1.0 / disks.RANDOM.sound_speed, rel=1e-12)
+
+
+@pytest.mark.parametrize("fields, message", [
+    (dict(model="A", lattice="hexagonal"), "lattice (model A) must be one of triangular, random"),
+    (dict(model="A", lattice="random", network_seed=0), "network_seed (model A) must be in [1, 2147483647]"),
+    (dict(model="L", lattice="random", network_seed=2**31), "network_seed (model L) must be in"),
+    (dict(model="A", lattice="random", lattice_angle=15.0), "lattice random has no lattice direction"),
+    (dict(model="L", lattice="random", wall_sites="rim"), "lattice random takes wall_sites all"),
+    (dict(model="L", lattice="random", form="modes"), "the triangular lattice (a random network has no mirror axis)"),
+])
+def test_impossible_network_settings_are_refused(fields, message):
+    with pytest.raises(SceneError, match=message.replace("(", r"\(").replace(")", r"\)").replace("[", r"\[")):
+        Scene(impact_velocity=0.1, radius=6, **fields)
+
+
+@pytest.mark.parametrize("argv", [
+    ["--model", "A", "--lattice", "random", "--network-seed", "0"],
+    ["--model", "B", "--lattice", "random"],
+    ["--model", "L", "--lattice", "random", "--lattice-angle", "30"],
+])
+def test_the_command_line_refuses_them_with_one_line_and_exit_2(argv, tmp_path, capsys):
+    assert main(["impact", *argv, "--velocity", "0.1", "--out", str(tmp_path / "r.json")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("diskimpact: error:"), err
+    assert list(tmp_path.iterdir()) == []
