@@ -19,6 +19,11 @@ profiles:
         - {model: A, radius: 6}
         - {model: L, radius: 6, dt: 3.2e-3}   # model A's network with linearised springs (2x A's step: < 1e-5 in the COR)
         - {model: B, modes: 437, tolerance: 1.0e-5}   # its time step from results/calibration
+    random_network:                # figure 10, beyond the paper (`snakemake -j2 extended`): the random network disk
+      velocities: [0.01, 0.1]
+      models:
+        - {model: A, radius: 6, lattice: random, network_seed: [1, 2]}
+        - {model: L, radius: 6, lattice: random, network_seed: [1, 2], dt: 3.2e-3}
     force_vs_compression:          # figure 2, T = 0
       velocities: [0.01, 0.003]
       models:
@@ -67,6 +72,11 @@ profiles:
         - {model: L, radius: 20, dt: 3.2e-3, tolerance: null}   # A's network, linearised springs (not calibrated; 2x the paper's step moves its COR by < 1e-5)
         - {model: B, modes: 437, tolerance: 1.0e-5}    # claims 1-2 quote 1e-4 differences between B's curves
         - {model: B, modes: 1189, tolerance: 1.0e-5}
+    random_network:                # figure 10, beyond the paper (`snakemake -j2 extended`): T = 0, five networks
+      velocities: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.25]
+      models:                      # the paper's step (no calibration covers lattice random yet); L at twice it, as in figure 1
+        - {model: A, radius: 20, lattice: random, network_seed: [1, 2, 3, 4, 5]}
+        - {model: L, radius: 20, lattice: random, network_seed: [1, 2, 3, 4, 5], dt: 3.2e-3}
     force_vs_compression:          # the paper's settings: two cheap runs whose whole series is the figure
       velocities: [0.01, 0.001]
       models:

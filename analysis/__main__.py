@@ -13,6 +13,7 @@
     figure5 CRITICAL.csv CRITICAL.json OUT.png
     figure6 RECORD.json OUT.png             (a record with its .npz and .final.data beside it)
     figure7 A_VS_B.csv OUT.png [--summary SUMMARY.json]
+    figure10 RANDOM.csv COR.csv OUT.png --summary OUT.json   the random network disk (beyond the paper)
     calibration TABLE.csv OUTDIR            figures 8 and 9 (PNG and PDF), stability.csv, speedup.csv,
                                             paired.csv
     trajectory RECORD.json OUT.csv OUT.json per frame of its dump: triangle strains, kinetic energy
@@ -116,6 +117,14 @@ def _figure3(args):
     elastic = [r for r in rows if not summary.is_plastic(r)]
     fit = contact_time_fit([r["impact_velocity"] for r in elastic], [r["contact_time"] for r in elastic])
     figures.figure_contact_time(rows, read_csv(args.theory, ("impact_velocity",)), fit, args.out)
+
+
+def _figure10(args):
+    from . import random_disk
+
+    random_rows, triangular_rows = read_csv(args.random, IMPACTS), read_csv(args.triangular, IMPACTS)
+    _write_json(args.summary, random_disk.random_network_summary(random_rows, triangular_rows))
+    random_disk.figure_random_network(random_rows, triangular_rows, args.out)
 
 
 def _critical(args):
@@ -274,7 +283,8 @@ def build_parser():
                                ("figure4", _figure4, ["sweep", "critical"]),
                                ("figure5", _figure5, ["critical", "summary"]),
                                ("figure6", _figure6, ["record"]),
-                               ("figure7", _figure7, ["table"])):
+                               ("figure7", _figure7, ["table"]),
+                               ("figure10", _figure10, ["random", "triangular"])):
         p = commands.add_parser(name)
         for item in inputs:
             p.add_argument(item, type=Path)
@@ -283,12 +293,14 @@ def build_parser():
             p.add_argument("--static", type=Path, help="the static contact law's table (static-contact)")
         if name == "figure7":
             p.add_argument("--summary", type=Path, help="summary.json: its decomposition A - B = (A - L) + (L - B) against v")
+        if name == "figure10":
+            p.add_argument("--summary", type=Path, required=True, help="where its numbers go (JSON)")
         p.set_defaults(func=func)
     return parser
 
 
 # The arguments a command writes (all others it reads); a figure also writes OUT with .pdf.
-OUTPUT_ARGUMENTS = {"critical": ("out", "summary"), "static-contact": ("out", "summary"),
+OUTPUT_ARGUMENTS = {"critical": ("out", "summary"), "static-contact": ("out", "summary"), "figure10": ("out", "summary"),
                     "trajectory": ("out", "summary"), "calibration": ("outdir",)}
 
 

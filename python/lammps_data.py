@@ -11,6 +11,7 @@ import numpy as np
 HEADER_COUNTS = ("atoms", "bonds", "atom types", "bond types")
 BOX_AXES = ("xlo xhi", "ylo yhi", "zlo zhi")
 SECTION_COLUMNS = {"Masses": 2, "Bond Coeffs": 3, "Atoms": 6, "Bonds": 4}  # atom_style bond: id molecule type x y z
+EXTRA_COLUMNS = {"Atoms": 3, "Bond Coeffs": 2}   # image flags; class2's r0 K2 K3 K4 against harmonic's K r0
 
 
 class DataFileError(ValueError):
@@ -46,8 +47,9 @@ def write_lammps_data(path, positions, bonds, header, radius, springs=None):
 
 def lammps_data_text(positions, bonds, header, radius, springs=None):
     """The text of write_lammps_data's file. springs: None (one bond type, no coefficients: the
-    deck or the reader sets them) or (types (M,) 1-based, [(K, r0)] per type), written as the
-    `Bond Coeffs # harmonic` section that bond_style harmonic reads with the data file."""
+    deck or the reader sets them) or (types (M,) 1-based, the coefficients of each type, the bond
+    style), written as the `Bond Coeffs # style` section that the deck's bond_style reads with the
+    data file (harmonic: K r0; class2: r0 K2 K3 K4)."""
     low = positions.min(axis=0) if len(positions) else np.zeros(2)
     high = positions.max(axis=0) if len(positions) else np.zeros(2)
     half_width = max(1.5 * radius + 5.0, float(np.max(np.abs(positions[:, 0]), initial=0.0)) + 1.0)
@@ -69,8 +71,8 @@ def lammps_data_text(positions, bonds, header, radius, springs=None):
         "",
     ]
     if springs is not None:
-        lines += ["Bond Coeffs # harmonic", ""]
-        lines += [f"{n} {k!r} {r0!r}" for n, (k, r0) in enumerate(springs[1], 1)]
+        lines += [f"Bond Coeffs # {springs[2]}", ""]
+        lines += [f"{n} " + " ".join(repr(float(c)) for c in coefficients) for n, coefficients in enumerate(springs[1], 1)]
         lines += [""]
     lines += ["Atoms # bond", ""]
     # as Python numbers (tolist), which format four times faster than numpy's, to the same text
@@ -151,7 +153,7 @@ def _contents(header, sections):
         found = sections.get(name, [])
         if len(found) != count:
             raise _DataProblem(f"{name}: {len(found)} lines, the header says {count}")
-        allowed = {SECTION_COLUMNS[name], SECTION_COLUMNS[name] + 3 * (name == "Atoms")}  # and image flags
+        allowed = {SECTION_COLUMNS[name], SECTION_COLUMNS[name] + EXTRA_COLUMNS.get(name, 0)}
         for number, words in found:
             if len(words) not in allowed:
                 raise _DataProblem(f"line {number}: {len(words)} fields, a line of {name} has {SECTION_COLUMNS[name]}")

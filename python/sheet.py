@@ -187,12 +187,19 @@ def _impact(sheet, study, fields, tags, tolerance=None):
     sheet.add(Row(study, row_name(fields), fields, {"study": study, **tags}, tolerance=tolerance))
 
 
+# Studies beyond the paper: optional in a profile, built by the workflow's `extended` target only.
+EXTENDED_STUDIES = ("random_network",)
+
+
 def build_sheet(profile, calibration=None):
     """The Sheet of one profile of config.yaml; calibration: the table --tolerance reads
     (each row with a tolerance is checked against it, when it exists)."""
     sheet = Sheet(calibration=calibration)
-    simple = (("cor_vs_velocity", "models"), ("force_vs_compression", "models"), ("contact_time", "models"))
+    simple = (("cor_vs_velocity", "models"), ("force_vs_compression", "models"), ("contact_time", "models"),
+              ("random_network", "models"))
     for study, key in simple:
+        if study not in profile and study in EXTENDED_STUDIES:
+            continue
         section = profile[study]
         for entry in section[key]:
             _sweep_keys_only(study, entry)

@@ -6,7 +6,7 @@ import sys
 from diskimpact import models, paths
 from diskimpact.checkout import settle
 from diskimpact.invalid_records import marks
-from diskimpact.sheet import build_sheet, seed_parts
+from diskimpact.sheet import EXTENDED_STUDIES, build_sheet, seed_parts
 from diskimpact.workflow_config import check_folder, results_folder
 
 if config["profile"] not in config["profiles"]:
@@ -88,7 +88,7 @@ SWEEP = PROFILE["temperature_sweep"]
 # Every record of the sheet with its series and final configuration (rule all asks for each: see
 # there), so that a deleted one is made again; a profile with side_files: read keeps only those a
 # table or figure reads (figure 2's series, figure 6's disk).
-RUN_FILES = records(SHEET.rows)
+RUN_FILES = records([row for row in SHEET.rows if row.study not in EXTENDED_STUDIES])
 if PROFILE.get("side_files", "all") == "all":
     RUN_FILES += beside(RUN_FILES, "series") + beside(RUN_FILES, "final")
 else:

@@ -92,3 +92,23 @@ rule figure7:
         f"{OUT}/logs/figures/figure7.log",
     shell:
         "{ANALYSIS} figure7 {input.table:q} {output.png:q} --summary {input.summary:q} 2> {log:q}"
+
+
+# Beyond the paper: `snakemake -j2 extended` (a profile without a random_network study has nothing to make).
+rule figure10:
+    input:
+        random=rules.random_network_table.output,
+        triangular=rules.cor_table.output,
+    output:
+        png=report(paths.figure_files(OUT, 10)[0], caption="../report/fig10.rst", category="Beyond the paper"),
+        pdf=paths.figure_files(OUT, 10)[1],
+        summary=f"{OUT}/tables/random_network_summary.json",
+    log:
+        f"{OUT}/logs/figures/figure10.log",
+    shell:
+        "{ANALYSIS} figure10 {input.random:q} {input.triangular:q} {output.png:q} --summary {output.summary:q} 2> {log:q}"
+
+
+rule extended:
+    input:
+        (paths.figure_files(OUT, 10) + [f"{OUT}/tables/random_network_summary.json"]) if "random_network" in PROFILE else [],

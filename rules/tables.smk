@@ -12,6 +12,17 @@ rule cor_table:
         "{ANALYSIS} table {output:q} {input:q} 2> {log:q}"
 
 
+rule random_network_table:
+    input:
+        study_records("random_network"),
+    output:
+        f"{OUT}/tables/random_network.csv",
+    log:
+        f"{OUT}/logs/tables/random_network_table.log",
+    shell:
+        "{ANALYSIS} table {output:q} {input:q} 2> {log:q}"
+
+
 rule contact_time_table:
     input:
         study_records("contact_time"),

@@ -167,6 +167,18 @@ $defs:
           velocities: {$ref: "#/$defs/velocities"}
           models: {$ref: "#/$defs/entries"}
           tolerance: {$ref: "#/$defs/tolerance"}
+      random_network:
+        description: >
+          beyond the paper (`snakemake -j2 extended`, not part of the profile's own run): figure 10,
+          COR against v at T = 0 of the random isotropic network disk (lattice random), averaged over
+          the entries' network seeds, beside model B with the network's own Poisson ratio
+        type: object
+        required: [velocities, models]
+        additionalProperties: false
+        properties:
+          velocities: {$ref: "#/$defs/velocities"}
+          models: {$ref: "#/$defs/entries"}
+          tolerance: {$ref: "#/$defs/tolerance"}
       force_vs_compression:
         type: object
         required: [velocities, models]

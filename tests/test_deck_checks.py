@@ -99,8 +99,8 @@ def test_a_random_networks_data_file_gives_each_spring_its_rest_length(tmp_path)
     from diskimpact.network.random_network import build_random_disk
 
     disk = build_random_disk(6, 3)
-    types, coefficients = disk_springs(disk)
-    assert len(coefficients) == len(np.unique(disk.rest_lengths)) > 1
+    types, coefficients, style = disk_springs(disk)
+    assert style == "harmonic" and len(coefficients) == len(np.unique(disk.rest_lengths)) > 1
     assert np.array_equal(np.array([r0 for _, r0 in coefficients])[types - 1], disk.rest_lengths)
     write_disk_data(tmp_path / "random.data", disk)
     from diskimpact.lammps_data import read_lammps_data
@@ -114,3 +114,34 @@ def test_a_random_networks_data_file_gives_each_spring_its_rest_length(tmp_path)
     assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
     energy = float(re.search(r"EBOND (\S+)", run.stdout).group(1))
     assert abs(energy) < 1e-20
+
+
+@pytest.mark.parametrize("lattice", ["triangular", "random"])
+def test_quartic_springs_in_lammps_are_the_exact_form(lattice, tmp_path):
+    """bond_style class2 with the data file's (r0, kappa/2, 0, k_b/4) is V = kappa x^2/2 + k_b x^4/4
+    in the stretch x = r - r0, bond by bond: LAMMPS' bond energy of a randomly strained disk
+    against the form summed here (x up to 0.3 d0, where the quartic term is k_b x^2 / 2 of the
+    harmonic one), and k_b = 0 stays harmonic."""
+    from diskimpact.model_a.deck_files import disk_springs, write_disk_data
+    from diskimpact.network import disks
+    from diskimpact.network.lattice import bond_lengths
+
+    disk = disks.disk({"radius": 5, "lattice": lattice, "network_seed": 2})
+    quartic = 100.0
+    types, coefficients, style = disk_springs(disk, quartic)
+    assert style == "class2" and all(c[1:] == (0.5, 0.0, quartic / 4) for c in coefficients)
+    strained = disk.positions + np.random.default_rng(5).uniform(-0.1, 0.1, disk.positions.shape)
+    # the strained positions with the disk's own springs, as the deck reads them
+    write_disk_data(tmp_path / "disk.data", type(disk)(disk.radius, strained, disk.bonds, disk.rest_lengths), quartic)
+    rest = np.ones(len(disk.bonds)) if disk.rest_lengths is None else disk.rest_lengths
+    x = bond_lengths(strained, disk.bonds) - rest
+    exact = float(np.sum(0.5 * x**2 + 0.25 * quartic * x**4))
+    assert 0.1 < float(np.sum(0.25 * quartic * x**4)) / exact   # the quartic term matters
+    commands = (f"units lj\ndimension 2\natom_style bond\nboundary f f p\nbond_style class2\n"
+                f"read_data {tmp_path / 'disk.data'}\ncomm_modify cutoff 3.0\nthermo_modify norm no\n"
+                "variable e equal ebond\nrun 0\nprint \"EBOND $(v_e:%.17g)\"\n")
+    (tmp_path / "in.check").write_text(commands)
+    run = subprocess.run([str(LMP), "-in", str(tmp_path / "in.check"), "-log", "none"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
+    assert float(re.search(r"EBOND (\S+)", run.stdout).group(1)) == pytest.approx(exact, rel=1e-12)
+    assert disk_springs(disk, 0.0)[2] == "harmonic"

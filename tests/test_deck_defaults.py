@@ -41,7 +41,8 @@ def test_deck_default_equals_the_python_constant(variable, value):
 def test_deck_wall_strength_and_springs_are_the_python_ones():
     deck = DECK.read_text()
     assert deck_defaults()["V0"] == "$(v_a/2)" and defaults.WALL_STRENGTH_RATIO == 0.5
-    assert "bond_coeff" not in deck and re.search(r"bond_style\s+harmonic\s+read_data", deck)
+    assert "bond_coeff" not in deck and re.search(r"bond_style\s+\$\{bonds\}\s+read_data", deck)
+    assert deck_defaults()["bonds"] == "harmonic" and MODEL.knob("bond_quartic").default == 0.0
     # the springs' K = kappa/2 and r0 = d0 come with the data file
     data = (DECK.parent / "data" / f"disk_R{LATTICE_RADIUS}.data").read_text()
     assert re.search(rf"Bond Coeffs # harmonic\s+1 {units.LAMMPS_BOND_K} 1.0\s+Atoms", data)

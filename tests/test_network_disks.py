@@ -92,6 +92,7 @@ def test_the_step_estimate_counts_the_slower_lattice_velocity():
     (dict(model="A", lattice="random", lattice_angle=15.0), "lattice random has no lattice direction"),
     (dict(model="L", lattice="random", wall_sites="rim"), "lattice random takes wall_sites all"),
     (dict(model="L", lattice="random", form="modes"), "the triangular lattice (a random network has no mirror axis)"),
+    (dict(model="A", bond_quartic=-1.0), "bond_quartic (model A) must be in [0.0, 1000000.0]"),
 ])
 def test_impossible_network_settings_are_refused(fields, message):
     with pytest.raises(SceneError, match=message.replace("(", r"\(").replace(")", r"\)").replace("[", r"\[")):
@@ -102,9 +103,35 @@ def test_impossible_network_settings_are_refused(fields, message):
     ["--model", "A", "--lattice", "random", "--network-seed", "0"],
     ["--model", "B", "--lattice", "random"],
     ["--model", "L", "--lattice", "random", "--lattice-angle", "30"],
+    ["--model", "A", "--bond-quartic", "-0.5"],
+    ["--model", "L", "--bond-quartic", "1"],
 ])
 def test_the_command_line_refuses_them_with_one_line_and_exit_2(argv, tmp_path, capsys):
     assert main(["impact", *argv, "--velocity", "0.1", "--out", str(tmp_path / "r.json")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("diskimpact: error:"), err
     assert list(tmp_path.iterdir()) == []
+
+
+def test_quartic_springs_stiffen_a_hard_impact_and_conserve_energy():
+    """k_b > 0 (bond_style class2): a stretched spring pulls harder, so at 0.2 c the R = 8 disk,
+    which the harmonic springs let deform plastically (21 inverted triangles, COR 0.48), keeps
+    its shape with k_b = 10 (none, COR 0.92, its bonds stretched a quarter as far); at R = 6, where
+    both stay elastic, the stiffer springs end the contact sooner. Energy within its bound."""
+    harmonic = Scene(model="A", impact_velocity=0.2, radius=8, dt=3.2e-3)
+    a = harmonic.spec.run(harmonic)
+    b = harmonic.spec.run(harmonic.with_(bond_quartic=10.0))
+    assert a.results["inverted_triangles"] > 0 and b.results["inverted_triangles"] == 0
+    assert b.cor > a.cor + 0.3 and b.results["max_bond_strain"] < 0.5 * a.results["max_bond_strain"]
+    assert b.energy_drift_max < 1e-4
+    small = harmonic.with_(radius=6)
+    c, d = small.spec.run(small), small.spec.run(small.with_(bond_quartic=10.0))
+    assert c.results["inverted_triangles"] == d.results["inverted_triangles"] == 0
+    assert d.results["contact_time_lattice"] < 0.97 * c.results["contact_time_lattice"]
+
+
+def test_the_static_law_of_quartic_springs_is_refused():
+    from diskimpact.models import get
+
+    with pytest.raises(SceneError, match="bond_quartic 0"):
+        list(get("A").press({"radius": 6, "lattice_angle": 0.0, "bond_quartic": 1.0, "wall_decay": 100.0}, [1e-3]))

@@ -49,6 +49,7 @@ def deck_variables(scene, datafile, tablefile, out_prefix, trajectory=None):
         "a": repr(float(scene.wall_decay)),
         "V0": repr(float(scene.wall_strength)),
         "wall": scene.wall_form,
+        "bonds": "harmonic" if scene.bond_quartic == 0 else "class2",   # deck_files.disk_springs
         "ntable": str(scene.table_points),
         "datafile": deck_word(datafile),
         "tablefile": deck_word(tablefile),

@@ -14,8 +14,9 @@ WALL_TABLE_POINTS = 8001            # linear table on [0, WALL_TABLE_RANGE] d0 (
 WALL_TABLE_RANGE = 1.0              # d0; also the wall cutoff
 
 
-def write_disk_data(path, disk):
-    """Write `disk` (a LatticeDisk) as a LAMMPS data file (atom_style bond).
+def write_disk_data(path, disk, quartic=0.0):
+    """Write `disk` (a LatticeDisk) as a LAMMPS data file (atom_style bond), its springs with the
+    quartic coefficient k_b = `quartic` (kappa / d0^2; disk_springs).
 
     The disk sits with its lowest site on y = 0; the deck lifts it to its start gap. The box
     leaves room for a flattened disk (x) and for the rebound (y); boundaries are fixed, so a
@@ -24,7 +25,7 @@ def write_disk_data(path, disk):
     """
     positions = disk.positions + np.array([0.0, disk.rim_depth])
     header = f"diskimpact model A disk, R = {disk.radius} d0, {disk.n_points} mass points"
-    springs = disk_springs(disk)
+    springs = disk_springs(disk, quartic)
     text = cached_text("disk-data", [_digest(positions), _digest(disk.bonds), _digest(springs[0]),
                                      repr(springs[1]), header, disk.radius],
                        lambda: lammps_data.lammps_data_text(positions, disk.bonds, header, disk.radius, springs),
@@ -32,13 +33,25 @@ def write_disk_data(path, disk):
     Path(path).write_text(text)
 
 
-def disk_springs(disk):
-    """(bond types (M,), [(K, r0)] per type) of `disk`'s harmonic springs, K = kappa/2: one type
-    at d0 for the triangular lattice, one per distinct rest length otherwise (disk.rest_lengths)."""
+def disk_springs(disk, quartic=0.0):
+    """(bond types (M,), the coefficients of each type, the LAMMPS bond style) of `disk`'s springs
+    V = kappa x^2/2 + k_b x^4/4 in the stretch x = r - r0, k_b = `quartic` (kappa / d0^2): one type
+    at d0 for the triangular lattice, one per distinct rest length otherwise (disk.rest_lengths).
+
+    k_b = 0: bond_style harmonic, E = K (r - r0)^2, coefficients (K, r0) with K = kappa/2.
+    k_b > 0: bond_style class2, E = K2 x^2 + K3 x^3 + K4 x^4, coefficients (r0, K2, K3, K4) =
+    (r0, kappa/2, 0, k_b/4)."""
     if disk.rest_lengths is None:
-        return np.ones(len(disk.bonds), dtype=np.int64), [(units.LAMMPS_BOND_K, 1.0)]
-    lengths, types = np.unique(np.asarray(disk.rest_lengths, dtype=float), return_inverse=True)
-    return types.astype(np.int64) + 1, [(units.LAMMPS_BOND_K, float(r0)) for r0 in lengths]
+        types, lengths = np.ones(len(disk.bonds), dtype=np.int64), [1.0]
+    else:
+        unique, inverse = np.unique(np.asarray(disk.rest_lengths, dtype=float), return_inverse=True)
+        types, lengths = inverse.astype(np.int64) + 1, [float(r0) for r0 in unique]
+    if quartic == 0:
+        return types, [(units.LAMMPS_BOND_K, r0) for r0 in lengths], "harmonic"
+    return types, [(r0, units.LAMMPS_BOND_K, 0.0, quartic / 4.0) for r0 in lengths], BOND_STYLES[1]
+
+
+BOND_STYLES = ("harmonic", "class2")   # the deck's -var bonds: harmonic springs, or with the quartic term
 
 
 def _digest(array):
@@ -96,12 +109,14 @@ def prepare(settings, data, table):
 
     disk = disks.disk(settings)
     velocity = 0.1 * disks.constants(settings).sound_speed
-    write_disk_data(data, disk)
+    quartic = float(settings.get("bond_quartic", 0.0))
+    write_disk_data(data, disk, quartic)
     wall_decay = settings["wall_decay"]
     write_wall_table(table, wall_decay, defaults.WALL_STRENGTH_RATIO * wall_decay, settings["table_points"])
     return [f"wrote {data} ({disk.n_points} points, {len(disk.bonds)} bonds) and {table}",
             f"run: lmp -in lammps_inputs/impact_A.lmp -var datafile {_deck_argument(data)} "
             f"-var tablefile {_deck_argument(table)} -var a {wall_decay!r} -var ntable {settings['table_points']} "
+            + (f"-var bonds {BOND_STYLES[1]} " if quartic else "") +
             f"-var v {velocity!r}   # 0.1 c"]
 
 

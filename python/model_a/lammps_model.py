@@ -17,7 +17,7 @@ import numpy as np
 
 from .. import paths
 from ..errors import ContactNotOverError
-from ..models import Knob, RunCost
+from ..models import Knob, RunCost, SceneError
 from ..network import disks
 from ..network.network_model import LATTICE, LATTICE_ANGLE, NETWORK_SEED, RADIUS, SpringNetworkModel, \
     lattice_trajectory, network_result
@@ -47,6 +47,8 @@ class LatticeModel(SpringNetworkModel):
         LATTICE_ANGLE,
         LATTICE,
         NETWORK_SEED,
+        Knob("bond_quartic", 0.0, "kappa / d0^2", "k_b of the springs V = kappa x^2/2 + k_b x^4/4 in the stretch "
+             "x = r - r0 (Kuninaka and Hayakawa's nonlinear springs; 0: harmonic)", minimum=0.0, maximum=1e6),
     )
     inputs = ("lammps_inputs/impact_A.lmp",)
     # benchmarks/run_cost.py: R = 4 to 30 at T = 0 (LAMMPS, its wall table, the sampling in Python)
@@ -80,6 +82,13 @@ class LatticeModel(SpringNetworkModel):
 
         return super().press_provenance() | {"deck_sha256": hashlib.sha256(STATIC_DECK.read_bytes()).hexdigest()}
 
+    def press(self, settings, loads):
+        """The static law of the harmonic network (its deck, static_A.lmp, has no quartic springs)."""
+        if float(settings.get("bond_quartic", 0.0)) != 0.0:
+            raise SceneError("model A: the static law takes harmonic springs, bond_quartic 0, got "
+                             f"{settings['bond_quartic']!r}")
+        return super().press(settings, loads)
+
     def press_disk(self, disk, force, wall_decay, wall_strength, scratch):
         """Nonlinear springs relaxed by LAMMPS minimize (lammps_inputs/static_A.lmp)."""
         from .minimize import press_disk
@@ -93,7 +102,8 @@ class LatticeModel(SpringNetworkModel):
     def run(self, scene, verbose=False, trajectory=None):
         """Run one impact; raises InstabilityError or ContactNotOverError (no COR then).
         trajectory: a TrajectoryRequest, the deck's own dump of every site (see the deck)."""
-        disk, datafile = _disk_file(scene.radius, float(scene.lattice_angle), scene.lattice, scene.network_seed)
+        disk, datafile = _disk_file(scene.radius, float(scene.lattice_angle), scene.lattice, scene.network_seed,
+                                    float(scene.bond_quartic))
         tablefile = _table_file(scene.wall_decay, scene.wall_strength, scene.table_points)
         with tempfile.TemporaryDirectory(prefix="diskimpact-A-") as scratch:
             work = Path(scratch)
@@ -117,12 +127,13 @@ MODEL = LatticeModel()
 
 
 @functools.cache
-def _disk_file(radius, angle, lattice, network_seed):
-    """(LatticeDisk, its data file): built and written once per process and disk."""
+def _disk_file(radius, angle, lattice, network_seed, quartic):
+    """(LatticeDisk, its data file with springs of quartic coefficient k_b): built and written
+    once per process and disk."""
     settings = {"radius": radius, "lattice_angle": angle, "lattice": lattice, "network_seed": network_seed}
     disk = disks.disk(settings)
-    path = _input_folder() / f"{_disk_name(settings)}_rot{angle!r}.data"
-    write_disk_data(path, disk)
+    path = _input_folder() / f"{_disk_name(settings)}_rot{angle!r}_kb{quartic!r}.data"
+    write_disk_data(path, disk, quartic)
     return disk, path
 
 
