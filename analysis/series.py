@@ -3,6 +3,8 @@
 import numpy as np
 
 from diskimpact import models
+from diskimpact.defaults import POISSON_RATIO
+from diskimpact.hertz import max_compression
 from diskimpact.record.side_files import read_series
 
 from . import theory
@@ -21,7 +23,8 @@ class ForceCompression(RecordAnalysis):
     disk's own compression at the contact point. They differ by the height at which the
     loaded rim floats on the soft exponential wall (about 0.03 R for model B at a R = 500), and
     are equal for a rigid wall, the case the Hertz law describes; so the theory curves are
-    evaluated at the indentation where a record has one.
+    evaluated at the indentation where a record has one. The Hertz force takes the Poisson ratio
+    a record's settings give (model B's poisson_ratio), else the lattice's 1/3.
     """
 
     def _prepare(self):
@@ -38,7 +41,10 @@ class ForceCompression(RecordAnalysis):
         spec = models.get(record.model)
         damping = theory.damping_for_cor(velocity, record.cor) if record.cor < 1 - 1e-9 else 0.0
         quasistatic = theory.quasistatic_impact(velocity, damping)
-        hertz = np.where(indentation > 0, theory.hertz_force(np.clip(indentation, 0, 0.6)), 0.0)
+        sigma = record.settings.get("poisson_ratio", POISSON_RATIO)
+        # below the law's turning point, where it ends: 0.609 R at sigma = 1/3, 0.590 R at 0.289
+        top = min(0.6, 0.99 * max_compression(sigma))
+        hertz = np.where(indentation > 0, theory.hertz_force(np.clip(indentation, 0, top), sigma), 0.0)
         qs_force = np.interp(time - time[0], quasistatic.time, quasistatic.force, right=0.0)
         for k in range(len(time)):
             self.results["rows"].append({

@@ -16,6 +16,15 @@ MODAL_MODES = 437                   # the paper's n <= 30, kR <= 30 box (1189: n
 # Rim quadrature entries (points x modes) one array of the wall force holds: 5e7 doubles = 400 MB.
 MAX_QUADRATURE_ENTRIES = 50_000_000
 
+# Poisson ratios sigma model B takes. Plane stress is stable for -1 < sigma < 1, but the N-lowest
+# mode rule (mode_tables.lowest_modes) searches the orders n <= 2 kR + 4, which holds the
+# Rayleigh-like modes (n / kR -> c_L / c_R at large n) only while c_L / c_R < 2: for
+# -0.70 < sigma < 0.418 in plane stress (c_L / c_R = 1.68 at -0.5, 1.83 at 0.289, 1.88 at 1/3,
+# 1.97 at 0.4); outside, 100 modes fail already (measured at sigma = -0.9 and 0.6). Within the
+# limits below, the paper's boxes keep the same roots under a 5 times finer root scan and the
+# 4000 lowest modes build (measured at the two ends).
+POISSON_RATIO_LIMITS = (-0.5, 0.4)
+
 
 class ModalModel(Model):
     """Model B: the free modes of the elastic disk, integrated with exact free flow and wall kicks."""
@@ -39,6 +48,10 @@ class ModalModel(Model):
         Knob("quadrature_spacing", None, "rad",
              "rim quadrature spacing; None: min(0.1/sqrt(a R), pi/(8 (n_max+2)))", float,
              minimum=1e-6, maximum=1.0, optional=True),
+        Knob("poisson_ratio", defaults.POISSON_RATIO, "1",
+             "Poisson ratio sigma of the plane-stress disk: its modes and the Hertz estimate of the "
+             "contact window (1/3: the triangular lattice's; 0.289: the random network's)", float,
+             minimum=POISSON_RATIO_LIMITS[0], maximum=POISSON_RATIO_LIMITS[1]),
     )
     size_knob = "modes"
     size_quantity = "mode_count"
@@ -50,8 +63,9 @@ class ModalModel(Model):
 
     def validate(self, scene):
         """The contact window needs the 2D Hertz estimate of the compression, which holds up to
-        v = 0.32 c; an explicit quadrature spacing must keep the rim arrays in memory."""
-        limit = _velocity_limit()
+        v = 0.319 c at sigma = 1/3 (0.323 c at 0.289); an explicit quadrature spacing must keep
+        the rim arrays in memory."""
+        limit = _velocity_limit(scene.poisson_ratio)
         if scene.impact_velocity >= limit:
             raise SceneError(f"impact_velocity (model B) must be below {limit:.3f} c, where the 2D Hertz "
                              f"estimate of its contact window ends (a compression of R/2), "
@@ -97,11 +111,12 @@ class ModalModel(Model):
 
 
 @functools.cache
-def _velocity_limit():
+def _velocity_limit(sigma):
+    """The fastest impact (c) whose contact window the 2D Hertz estimate gives, at Poisson ratio sigma."""
     from ..hertz import quasistatic_velocity_limit
     from .hamiltonian import disk_mass
 
-    return quasistatic_velocity_limit(disk_mass(), defaults.POISSON_RATIO)
+    return quasistatic_velocity_limit(disk_mass(), sigma)
 
 
 MODEL = ModalModel()

@@ -6,7 +6,7 @@ import sys
 
 import numpy as np
 
-from .. import contact, defaults
+from .. import contact
 from ..record import Configuration, ImpactResult
 from . import hamiltonian, integrate, mode_tables, modes, rim, sites, thermal
 from .schemes import INTEGRATORS
@@ -20,11 +20,15 @@ def run_modal_impact(scene, verbose=False, table=None, dump=None):
 
     dump: a diskimpact.trajectory.TrajectoryRequest: the sites of sites.polar_grid written at
     step 0, every dump.every steps and the last, and the ImpactResult's trajectory says what
-    they are; None: no trajectory (the run is the same either way)."""
+    they are; None: no trajectory (the run is the same either way). A given table must have the
+    scene's Poisson ratio (ValueError otherwise): the record says the scene's."""
     selection = "given table" if table is not None else (
         "paper box" if mode_tables.paper_truncation(scene.modes) else "lowest frequencies")
     if table is None:
-        table = mode_tables.select_modes(scene.modes, defaults.POISSON_RATIO)
+        table = mode_tables.select_modes(scene.modes, scene.poisson_ratio)
+    elif table.sigma != scene.poisson_ratio:
+        raise ValueError(f"the given mode table has sigma = {table.sigma!r}, the scene poisson_ratio = "
+                         f"{scene.poisson_ratio!r}")
     if verbose:
         print(f"model B: {len(table)} modes ({selection}), {scene.integrator}, dt = {scene.dt:g} R/c, "
               f"v = {scene.impact_velocity:g} c, T = {scene.temperature:g} T0: integrating", file=sys.stderr)
