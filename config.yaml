@@ -24,6 +24,7 @@ profiles:
       models:
         - {model: A, radius: 6, lattice: random, network_seed: [1, 2]}
         - {model: L, radius: 6, lattice: random, network_seed: [1, 2], dt: 3.2e-3}
+        - {model: B, modes: 437, poisson_ratio: 0.2886}   # the continuum with the network's sigma (network.disks.RANDOM)
     force_vs_compression:          # figure 2, T = 0
       velocities: [0.01, 0.003]
       models:
@@ -77,6 +78,7 @@ profiles:
       models:                      # the paper's step (no calibration covers lattice random yet); L at twice it, as in figure 1
         - {model: A, radius: 20, lattice: random, network_seed: [1, 2, 3, 4, 5]}
         - {model: L, radius: 20, lattice: random, network_seed: [1, 2, 3, 4, 5], dt: 3.2e-3}
+        - {model: B, modes: 1189, poisson_ratio: 0.2886}   # the network's sigma (its box holds 1125 modes); the paper's step
     force_vs_compression:          # the paper's settings: two cheap runs whose whole series is the figure
       velocities: [0.01, 0.001]
       models:
