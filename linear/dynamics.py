@@ -17,6 +17,7 @@ import numpy as np
 
 from ..errors import ContactNotOverError, InstabilityError
 from ..network import disks
+from ..network.pressing import circle_offsets
 from ..network.start_gap import THERMAL_MARGIN, free_steps, gap_for, wall_reach
 from ..trajectory import DumpWriter, box_around
 from .stiffness import spring_energy, stiffness_matrix
@@ -85,6 +86,10 @@ def run(disk, scene, trajectory=None):
     n = len(x)
     # the sites the wall acts on: all (model A's wall) or the rim, those with fewer than 6 bonds
     walled = None if scene.wall_sites == "all" else np.flatnonzero(disk.coordination() < 6)
+    # rim_gap circle: the wall meets each surface site at the circle's height at its x (pressing.circle_offsets)
+    offsets = circle_offsets(disk) if scene.rim_gap == "circle" else None
+    if offsets is not None and walled is not None:
+        offsets = offsets[walled]
     threshold = scene.gap_tolerance * 0.5 * v * v
     start_height = float(x[:, 1].mean())
     # a thermal disk's contact is over once its centre is back where the old start put it
@@ -93,6 +98,8 @@ def run(disk, scene, trajectory=None):
     def forces(positions):
         spring = -(stiffness @ (positions - rest).ravel()).reshape(n, 2)
         heights = positions[:, 1] if walled is None else positions[walled, 1]
+        if offsets is not None:
+            heights = heights + offsets
         energy, near, push = wall(heights, a, v0)
         spring[near if walled is None else walled[near], 1] += push
         return spring, energy, float(push.sum())
@@ -116,6 +123,8 @@ def run(disk, scene, trajectory=None):
         if dump is not None and step % trajectory.every == 0:
             dump.write(step, x, velocity)
         ycm, vcm, ymin = float(x[:, 1].mean()), float(velocity[:, 1].mean()), float(x[:, 1].min())
+        if offsets is not None:   # the lowest height the wall sees
+            ymin = float(np.min((x[:, 1] if walled is None else x[walled, 1]) + offsets))
         drift = (total_energy(x, velocity, wall_energy) - energy0) / energy0
         rows.append((step * dt, ycm, vcm, ymin, wall_force, wall_energy, drift))
         if not (math.isfinite(drift) and math.isfinite(ycm)):

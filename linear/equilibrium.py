@@ -23,6 +23,7 @@ import math
 
 import numpy as np
 
+from ..network.lattice import static_compression
 from ..network.pressing import contact_solver
 from .dynamics import WALL_CUTOFF
 
@@ -42,20 +43,24 @@ def _wall_terms(y, decay, strength):
     return energy, -decay * boltzmann, decay * decay * boltzmann
 
 
-def press(disk, force, wall_decay, wall_strength):
+def press(disk, force, wall_decay, wall_strength, offsets=None):
     """Equilibrium of `disk` (a LatticeDisk) under total load `force` (kappa d0).
 
+    offsets: (N,) d0 added to each site's height where the wall meets it (pressing.circle_offsets:
+    a smooth circular rim on the lattice), or None.
     Returns dict(positions (N, 2) with the wall at y = 0, compression h (d0): the rest distance
-    from the centre of mass down to the lowest site minus the loaded one, lowest height,
-    wall force, iterations, residual (the largest force imbalance on a site, kappa d0: round-off
-    stops it near 1e-11, where h has converged to 1e-9 relative)).
+    from the centre of mass down to the lowest site minus the loaded one (heights as the wall sees
+    them), lowest height, wall force, iterations, residual (the largest force imbalance on a site,
+    kappa d0: round-off stops it near 1e-11, where h has converged to 1e-9 relative)).
     """
     if not force > 0:
         raise ValueError(f"the load must be > 0, got {force!r}")
     n = disk.n_points
     per_site = force / n
-    lowest = disk.positions[:, 1].min()
-    bottom = int(np.sum(disk.positions[:, 1] < lowest + 1e-9))
+    offsets = np.zeros(n) if offsets is None else np.asarray(offsets, dtype=float)
+    seen = disk.positions[:, 1] + offsets          # rest heights as the wall sees them
+    lowest = seen.min()
+    bottom = int(np.sum(seen < lowest + 1e-9))
     # start: the rigid disk whose bottom row alone carries the load
     start = math.log(wall_decay * wall_strength * bottom / force) / wall_decay
     if not 0 < start < WALL_CUTOFF:
@@ -67,7 +72,7 @@ def press(disk, force, wall_decay, wall_strength):
 
     def energy_and_gradient(u):
         y = rest[:, 1] + u[1::2]
-        wall_energy, slope, curvature = _wall_terms(y, wall_decay, wall_strength)
+        wall_energy, slope, curvature = _wall_terms(y + offsets, wall_decay, wall_strength)
         ku = stiffness @ u
         gradient = ku.copy()
         gradient[1::2] += slope + per_site
@@ -92,13 +97,21 @@ def press(disk, force, wall_decay, wall_strength):
     else:
         raise StaticSolveError(f"model L static solve: residual {residual:.3g} after {MAX_ITERATIONS} iterations")
     positions = rest + u.reshape(n, 2)
-    return summarise(disk, positions, wall_decay, wall_strength) | {
+    return summarise(disk, positions, wall_decay, wall_strength, offsets) | {
         "iterations": iteration, "residual": residual}
 
 
-def summarise(disk, positions, wall_decay, wall_strength):
-    """The compression h, lowest height and wall force of an equilibrium `positions` (wall at y = 0)."""
-    _, slope, _ = _wall_terms(positions[:, 1], wall_decay, wall_strength)
-    ycm, ymin = float(positions[:, 1].mean()), float(positions[:, 1].min())
-    return {"positions": positions, "compression": disk.rim_depth - (ycm - ymin),
+def summarise(disk, positions, wall_decay, wall_strength, offsets=None):
+    """The compression h, lowest height and wall force of an equilibrium `positions` (wall at y = 0),
+    heights as the wall sees them (offsets: see press)."""
+    offsets = np.zeros(disk.n_points) if offsets is None else offsets
+    seen = positions[:, 1] + offsets
+    _, slope, _ = _wall_terms(seen, wall_decay, wall_strength)
+    ycm, ymin = float(positions[:, 1].mean()), float(seen.min())
+    if disk.rest_lengths is None:   # the triangular lattice: its centre of mass is its centre
+        rest_lowest = float((disk.positions[:, 1] + offsets).min())
+        compression = disk.rim_depth + float(disk.positions[:, 1].min()) - rest_lowest - (ycm - ymin)
+    else:
+        compression = static_compression(disk, positions, seen)
+    return {"positions": positions, "compression": compression,
             "lowest_height": ymin, "wall_force": float(-slope.sum())}

@@ -35,6 +35,9 @@ class LinearLatticeModel(SpringNetworkModel):
         NETWORK_SEED,
         Knob("wall_sites", "all", "", "all: the wall acts on every site (model A's); rim: on the sites "
              "with fewer than 6 bonds only (model B's wall acts on its rim)", str, choices=("all", "rim")),
+        Knob("rim_gap", "sites", "", "sites: the wall meets each site at its own height; circle: each surface "
+             "site (fewer than 6 bonds) at the height of the circle of radius R at its x, the triangular lattice "
+             "with a smooth rim (its elasticity without its facets)", str, choices=("sites", "circle")),
         Knob("form", "verlet", "", "verlet: velocity Verlet in real space, sparse (any T, any size); modes: "
              "the network's normal modes, exact free flow and wall kicks on a contact window "
              "(T = 0, lattice angle 0 or 30, R <= 25, wall on every site)", str, choices=FORMS),
@@ -67,8 +70,13 @@ class LinearLatticeModel(SpringNetworkModel):
 
     def validate(self, scene):
         super().validate(scene)
+        if scene.rim_gap == "circle" and scene.lattice != "triangular":
+            raise SceneError("model L: rim_gap circle gives the triangular lattice a smooth rim; a random network's "
+                             "rim lies on its circle already (rim_gap sites)")
         if scene.form != "modes":
             return
+        if scene.rim_gap != "sites":
+            raise SceneError("model L, form modes takes rim_gap sites: use form verlet")
         from .normal_modes import MAX_RADIUS
 
         problems = []
@@ -85,11 +93,12 @@ class LinearLatticeModel(SpringNetworkModel):
         if problems:
             raise SceneError("model L, form modes needs " + "; ".join(problems) + ": use form verlet")
 
-    def press_disk(self, disk, force, wall_decay, wall_strength, scratch):
-        """The linearised network's equilibrium by Newton's method (diskimpact.linear.equilibrium)."""
+    def press_disk(self, disk, force, wall_decay, wall_strength, scratch, offsets=None):
+        """The linearised network's equilibrium by Newton's method (diskimpact.linear.equilibrium);
+        offsets: the heights rim_gap circle adds where the wall meets the sites (pressing.circle_offsets)."""
         from .equilibrium import press
 
-        result = press(disk, force, wall_decay, wall_strength)
+        result = press(disk, force, wall_decay, wall_strength, offsets)
         return (result["positions"], result["compression"], result["iterations"], result["residual"],
                 result["wall_force"])
 

@@ -199,12 +199,12 @@ def test_the_static_minimiser_converges_on_a_small_disk_where_conjugate_gradient
     assert stalled == pytest.approx(relaxed, rel=1e-5)
 
 
-def _pressed(disk, load, scratch, start):
-    """press_disk at F/(YR) = load: (h, iterations, wall force / F - 1)."""
+def _pressed(disk, load, scratch, start, young=None):
+    """press_disk at F/(YR) = load: (h, iterations, wall force / F - 1); young: the network's Y."""
     from diskimpact import units
     from diskimpact.model_a.minimize import press_disk
 
-    force = load * units.LATTICE_YOUNG * disk.radius
+    force = load * (young or units.LATTICE_YOUNG) * disk.radius
     scratch.mkdir()
     _, h, iterations, _, wall_force = press_disk(disk, force, 100.0, 50.0, scratch, start=start)
     return h, iterations, wall_force / force - 1
@@ -235,7 +235,21 @@ def test_a_newton_start_short_of_the_tolerance_is_not_taken(tmp_path, monkeypatc
     assert short[0] == rest[0] and short[1] == rest[1] + 1
 
 
-def test_a_disk_not_mirror_symmetric_is_relaxed_from_rest(tmp_path):
-    """Lattice angle 15: ContactSolver's pinned axis does not exist; the rest start, unchanged."""
-    disk = build_disk(6, 15)
-    assert _pressed(disk, 1e-3, tmp_path / "rest", "rest") == _pressed(disk, 1e-3, tmp_path / "newton", "newton")
+def test_a_disk_without_a_mirror_axis_is_held_upright_and_both_starts_agree(tmp_path):
+    """Lattice angle 15 and a random network: held at their lowest and highest site
+    (pressing.pinned_sites), Newton's start and the rest start end on one equilibrium (to 2e-6 d0
+    in h: the random disk's two starts stop 1.2e-6 d0 apart at every load, where the held disk's
+    minimisation ends), and at a small load the nonlinear springs' h is the linearised network's
+    (model L) to 1 %."""
+    from diskimpact.linear.equilibrium import press
+    from diskimpact.network import disks
+
+    for name, disk, young in (("turned", build_disk(6, 15), 2 / 3 ** 0.5),
+                              ("random", disks.disk({"radius": 8, "lattice": "random", "network_seed": 4}),
+                               disks.RANDOM.young)):
+        rest, newton = (_pressed(disk, 1e-3, tmp_path / f"{name}-{start}", start, young) for start in ("rest", "newton"))
+        assert abs(newton[0] - rest[0]) < 2e-6 and newton[1] < rest[1]
+        small = _pressed(disk, 1e-4, tmp_path / f"{name}-small", "rest", young)[0]
+        assert small == pytest.approx(press(disk, 1e-4 * young * disk.radius, 100.0, 50.0)["compression"], rel=1e-2)
+
+

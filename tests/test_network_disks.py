@@ -135,3 +135,54 @@ def test_the_static_law_of_quartic_springs_is_refused():
 
     with pytest.raises(SceneError, match="bond_quartic 0"):
         list(get("A").press({"radius": 6, "lattice_angle": 0.0, "bond_quartic": 1.0, "wall_decay": 100.0}, [1e-3]))
+
+
+def test_a_circular_rim_puts_each_surface_site_on_the_circle():
+    """rim_gap circle: each surface site's height as the wall sees it is the circle's at its x
+    (both branches), the interior untouched; the facet's sites no longer share one height."""
+    from diskimpact.network.lattice import build_disk
+    from diskimpact.network.pressing import circle_offsets
+
+    disk = build_disk(20)
+    offsets = circle_offsets(disk)
+    x, y = disk.positions.T
+    surface = disk.coordination() < 6
+    seen = y - y.min() + offsets
+    circle = 20 - np.sign(-y) * np.sqrt(400 - x**2)
+    assert np.allclose(seen[surface], circle[surface], atol=1e-12)
+    assert np.all(offsets[~surface] == 0) and surface.sum() == 138
+    bottom = y < y.min() + 1e-9
+    assert bottom.sum() == 4 and len(set(np.round(seen[bottom], 12))) == 2   # +-0.5 and +-1.5 d0
+
+
+def test_a_smooth_rim_takes_the_static_law_towards_the_continuum():
+    """Model L at R = 40, F/(YR) = 1e-3: the faceted lattice is 43 % stiffer than the 2D Hertz law
+    (the facet carries the load as a flat punch), its rim made circular and the random network
+    within 16 % of it (their own sigma in the law)."""
+    from diskimpact.hertz import hertz_compression
+    from diskimpact.models import get
+
+    settings = {"radius": 40, "lattice_angle": 0.0, "wall_decay": 100.0, "wall_sites": "all", "form": "verlet",
+                "window": 6.0, "lattice": "triangular", "network_seed": 1, "rim_gap": "sites"}
+    h = {name: next(get("L").press(settings | change, [1e-3]))["compression"]
+         for name, change in (("facet", {}), ("circle", {"rim_gap": "circle"}), ("random", {"lattice": "random"}))}
+    assert h["facet"] < 0.6 * hertz_compression(1e-3)
+    assert abs(h["circle"] / hertz_compression(1e-3) - 1) < 0.2
+    assert abs(h["random"] / hertz_compression(1e-3, disks.RANDOM.poisson) - 1) < 0.16
+    assert h["facet"] < h["circle"] and h["facet"] < h["random"]
+
+
+def test_model_l_impacts_on_a_circular_rim():
+    scene = Scene(model="L", impact_velocity=0.1, radius=6, dt=6.4e-3)
+    sites, circle = scene.spec.run(scene), scene.spec.run(scene.with_(rim_gap="circle"))
+    assert sites.cor != circle.cor and 0.8 < circle.cor < 1
+    assert circle.max_force < sites.max_force   # no facet hitting flat: a softer contact
+
+
+@pytest.mark.parametrize("fields, message", [
+    (dict(lattice="random", rim_gap="circle"), "a random network's rim lies on its circle already"),
+    (dict(rim_gap="circle", form="modes"), "form modes takes rim_gap sites"),
+])
+def test_a_circular_rim_where_it_means_nothing_is_refused(fields, message):
+    with pytest.raises(SceneError, match=message):
+        Scene(model="L", impact_velocity=0.1, radius=6, **fields)

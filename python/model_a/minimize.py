@@ -10,9 +10,11 @@ per disk), from the rigid disk whose bottom row carries the load. The springs' n
 all that separates such a step from an exact one, so the force norm falls 3 to 1000 times a
 step, to the round-off floor in 5 to 20 steps; then the deck relaxes from there, where minimize
 stops after one iteration, on the equilibrium it finds from rest (h the same to 2e-8, the
-tolerance's own reach, at R = 8 to 80 up to F/(YR) = 0.04). A disk that is not mirror-symmetric
-(lattice angle not a multiple of 30), a load beyond the wall's reach from the rigid start, or
-Newton's steps short of the deck's tolerance, is relaxed from rest as before.
+tolerance's own reach, at R = 8 to 80 up to F/(YR) = 0.04). A disk without a mirror axis (a
+random network, a turned lattice) takes the same steps with ContactSolver's other pins. A load
+beyond the wall's reach from the rigid start, or Newton's steps short of the deck's tolerance,
+is relaxed from rest as before. The start file carries each bond type's coefficients, as the
+disk's own data file does (a random network has one type per rest length).
 
 A crushed disk (F/(YR) of 0.05 and more, h/R > 0.1) has more than one equilibrium, and the
 start picks one: at R = 8 and 0.1 and at R = 16 and 0.05 the two starts end 3.5 and 5.7 % apart
@@ -33,7 +35,8 @@ import numpy as np
 
 from .. import paths
 from ..errors import ModelError
-from ..network.pressing import contact_solver, mirror_symmetric
+from ..network.lattice import static_compression
+from ..network.pressing import contact_solver, mirror_symmetric, pinned_sites
 from .deck import deck_word, lammps_class
 from .deck_files import write_disk_data
 
@@ -49,7 +52,7 @@ def press_disk(disk, force, wall_decay, wall_strength, scratch, start="newton"):
     """Relax `disk` under the total load `force` (kappa d0) with LAMMPS minimize;
     (positions, h (d0), iterations (Newton steps plus minimize's), largest force (kappa d0),
     wall force (kappa d0)). start: "newton" (Newton steps with the linearised network first,
-    where the disk is mirror-symmetric) or "rest" (the deck's own start, the disk at rest)."""
+    within the wall's reach) or "rest" (the deck's own start, the disk at rest)."""
     if start not in STARTS:
         raise ValueError(f"start must be one of {', '.join(STARTS)}, got {start!r}")
     datafile = Path(scratch) / "disk.data"
@@ -59,6 +62,9 @@ def press_disk(disk, force, wall_decay, wall_strength, scratch, start="newton"):
     variables = {"F": repr(force), "a": repr(wall_decay), "V0": repr(wall_strength),
                  "datafile": deck_word(datafile), "wall": "lepton",
                  "resultfile": deck_word(f"{out}.result.txt"), "finaldata": deck_word(f"{out}.final.data")}
+    if not mirror_symmetric(disk.positions):   # held upright at its lowest and highest site (pressing.pinned_sites)
+        low, high = pinned_sites(disk)
+        variables |= {"pinlow": str(low + 1), "pinhigh": str(high + 1)}
     steps = 0
     if start == "newton" and _newton_applies(disk, force, wall_decay, wall_strength):
         startfile = Path(scratch) / "start.data"
@@ -83,7 +89,8 @@ def press_disk(disk, force, wall_decay, wall_strength, scratch, start="newton"):
                          f"tolerance {float(values['ftol']):.3g} after {values['iterations']} iterations "
                          f"(load {force:g})")
     ycm, ymin = float(values["ycm"]), float(values["ymin"])
-    return (positions, disk.rim_depth - (ycm - ymin), steps + int(values["iterations"]), float(values["fmax"]),
+    h = disk.rim_depth - (ycm - ymin) if disk.rest_lengths is None else static_compression(disk, positions, positions[:, 1])
+    return (positions, h, steps + int(values["iterations"]), float(values["fmax"]),
             float(values["wall_force"]))
 
 
@@ -103,10 +110,8 @@ def _rigid_height(disk, force, wall_decay, wall_strength):
 
 
 def _newton_applies(disk, force, wall_decay, wall_strength):
-    """Whether Newton's start is taken: the disk mirror-symmetric about x = 0 (ContactSolver
-    pins two sites on that axis) and the rigid start within the wall's reach."""
-    return (force > 0 and mirror_symmetric(disk.positions)
-            and 0 < _rigid_height(disk, force, wall_decay, wall_strength) < WALL_REACH)
+    """Whether Newton's start is taken: the rigid start within the wall's reach."""
+    return force > 0 and 0 < _rigid_height(disk, force, wall_decay, wall_strength) < WALL_REACH
 
 
 def newton_start(disk, force, wall_decay, wall_strength, variables, startfile, log):
@@ -140,7 +145,7 @@ def newton_start(disk, force, wall_decay, wall_strength, variables, startfile, l
             positions, energy, forces = trial
             norms.append(float(np.linalg.norm(forces)))
         _place(lmp, positions)
-        lmp.command(f"write_data {deck_word(startfile)} nocoeff nofix")
+        lmp.command(f"write_data {deck_word(startfile)} nofix")
     except Exception as error:  # the lammps module raises a bare Exception
         raise ModelError(f"LAMMPS failed in {STATIC_DECK.name} (Newton's start): {' '.join(str(error).split())}") from None
     finally:

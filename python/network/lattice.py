@@ -34,6 +34,16 @@ class LatticeDisk:
         """Distance from the centre down to the lowest site, d0."""
         return -float(self.positions[:, 1].min())
 
+    @property
+    def centre_height(self):
+        """Height of the centre of mass above the lowest site at rest, d0, from which compressions
+        are measured: rim_depth on the triangular lattice (its centre site is its centre of mass,
+        to round-off), the mean height minus the lowest otherwise (a random network's centre of
+        mass lies up to a few hundredths of d0 off the centre of its circle)."""
+        if self.rest_lengths is None:
+            return self.rim_depth
+        return float(self.positions[:, 1].mean() - self.positions[:, 1].min())
+
     def coordination(self):
         """Bonds per site."""
         return np.bincount(self.bonds.ravel(), minlength=self.n_points)
@@ -120,6 +130,28 @@ def rigid_residual(initial, final):
     d = np.sign(np.linalg.det(u @ vt))
     rotation = u @ np.diag([1.0, d]) @ vt
     return float(np.sqrt(np.mean(np.sum((q - p @ rotation.T) ** 2, axis=1))))
+
+
+def rigid_centre(initial, final):
+    """Where the best rigid motion of `initial` onto `final` (Kabsch, 2D) takes the origin, (2,) d0:
+    the centre of a deformed disk built about its centre, whatever it rolled or slid."""
+    p_mean, q_mean = initial.mean(axis=0), final.mean(axis=0)
+    u, _, vt = np.linalg.svd((final - q_mean).T @ (initial - p_mean))
+    rotation = u @ np.diag([1.0, np.sign(np.linalg.det(u @ vt))]) @ vt
+    return q_mean - rotation @ p_mean
+
+
+def static_compression(disk, positions, seen_heights):
+    """h (d0) of a disk pressed onto the wall in equilibrium at `positions`, `seen_heights` its
+    sites' heights as the wall sees them: the rest distance from the centre down to the lowest
+    site minus the loaded one. The triangular lattice's centre is its centre of mass and its
+    centre site; a random network's is its circle's centre (which its rim points lie on), carried
+    by the best rigid motion (rigid_centre): its centre of mass lies a few hundredths of d0 off
+    it, so under a vertical load the disk rolls until that offset hangs below, and a distance
+    from the centre of mass would count the roll as compression. The rolling circle keeps its
+    centre R above the wall."""
+    centre = rigid_centre(disk.positions, positions)
+    return disk.rim_depth - (float(centre[1]) - float(np.min(seen_heights)))
 
 
 def plastic_measures(disk, final_positions, tris=None):

@@ -106,8 +106,6 @@ class SpringNetworkModel(Model):
         """The static contact law of the network (diskimpact.network.pressing) with this model's solver."""
         from .pressing import pressings
 
-        if disks.lattice_of(settings) != "triangular":
-            raise SceneError(f"model {self.name}: the static law of lattice {settings['lattice']} is not built yet")
 
         return pressings(self.press_disk, settings, loads)
 
@@ -156,15 +154,15 @@ def network_result(scene, disk, run, series, final_positions, settings, units, v
     return ImpactResult(
         cor=run["cor"],
         contact_time=units_.lattice_time_to_reduced(lattice_contact, radius, elastic.sound_speed),
-        max_compression=float((disk.rim_depth - series["ycm"]).max()) / radius,
+        max_compression=float((disk.centre_height - series["ycm"]).max()) / radius,
         max_force=units_.lattice_force_to_reduced(float(series["force"].max()), radius, elastic.young),
         energy_drift=run["drift"],
         energy_drift_max=float(np.max(np.abs(series["drift"]))),
         steps=run["steps"],
         series={
             "time": units_.lattice_time_to_reduced(series["time"], radius, elastic.sound_speed),
-            "compression": (disk.rim_depth - series["ycm"]) / radius,
-            "indentation": (disk.rim_depth - height_of_centre) / radius,
+            "compression": (disk.centre_height - series["ycm"]) / radius,
+            "indentation": (disk.centre_height - height_of_centre) / radius,
             "rim_gap": series["ymin"] / radius,
             "force": units_.lattice_force_to_reduced(series["force"], radius, elastic.young),
             "velocity": series["vcm"] / disks.lattice_velocity(scene),
