@@ -25,6 +25,12 @@ profiles:
         - {model: A, radius: 6, lattice: random, network_seed: [1, 2]}
         - {model: L, radius: 6, lattice: random, network_seed: [1, 2], dt: 3.2e-3}
         - {model: B, modes: 437, poisson_ratio: 0.2886}   # the continuum with the network's sigma (network.disks.RANDOM)
+    smooth_static:                 # figure 11, beyond the paper (`snakemake -j2 extended`): the static law on smooth rims
+      loads: [1.0e-4, 1.0e-2, 4]
+      models:
+        - {model: A, radius: [8], lattice: random, network_seed: [1]}
+        - {model: L, radius: [8], lattice: random, network_seed: [1, 2]}
+        - {model: L, radius: [8], rim_gap: circle}      # the triangular lattice with a circular rim
     force_vs_compression:          # figure 2, T = 0
       velocities: [0.01, 0.003]
       models:
@@ -79,6 +85,12 @@ profiles:
         - {model: A, radius: 20, lattice: random, network_seed: [1, 2, 3, 4, 5]}
         - {model: L, radius: 20, lattice: random, network_seed: [1, 2, 3, 4, 5], dt: 3.2e-3}
         - {model: B, modes: 1189, poisson_ratio: 0.2886}   # the network's sigma (its box holds 1125 modes); the paper's step
+    smooth_static:                 # figure 11, beyond the paper (`snakemake -j2 extended`): the static law on smooth rims
+      loads: [1.0e-4, 1.0e-2, 9]   # figure 2's
+      models:
+        - {model: A, radius: [40, 80], lattice: random, network_seed: [1, 2, 3]}
+        - {model: L, radius: [40, 80, 160], lattice: random, network_seed: [1, 2, 3]}
+        - {model: L, radius: [40, 80, 160], rim_gap: circle}   # the triangular lattice with a circular rim
     force_vs_compression:          # the paper's settings: two cheap runs whose whole series is the figure
       velocities: [0.01, 0.001]
       models:

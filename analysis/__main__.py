@@ -14,6 +14,8 @@
     figure6 RECORD.json OUT.png             (a record with its .npz and .final.data beside it)
     figure7 A_VS_B.csv OUT.png [--summary SUMMARY.json]
     figure10 RANDOM.csv COR.csv OUT.png --summary OUT.json   the random network disk (beyond the paper)
+    smooth-static OUT.csv OUT.json STATIC.csv...   static laws on smooth rims in one table (beyond the paper)
+    figure11 SMOOTH.csv FACETED.csv OUT.png  the static law on smooth rims (beyond the paper)
     calibration TABLE.csv OUTDIR            figures 8 and 9 (PNG and PDF), stability.csv, speedup.csv,
                                             paired.csv
     trajectory RECORD.json OUT.csv OUT.json per frame of its dump: triangle strains, kinetic energy
@@ -107,6 +109,21 @@ def _static_contact(args):
     rows = [row for path in args.runs for row in read_csv(path, STATIC)]
     write_csv(args.out, rows)
     _write_json(args.summary, static_summary.static_summary(rows))
+
+
+def _smooth_static(args):
+    from . import smooth_static
+
+    rows = [row for path in args.runs for row in read_csv(path, STATIC)]
+    columns = list(dict.fromkeys(name for row in rows for name in row))   # a random disk's and a circular rim's own
+    write_csv(args.out, rows, columns)
+    _write_json(args.summary, smooth_static.smooth_static_summary(rows))
+
+
+def _figure11(args):
+    from . import smooth_static
+
+    smooth_static.figure_smooth_static(read_csv(args.smooth, STATIC), read_csv(args.faceted, STATIC), args.out)
 
 
 def _figure3(args):
@@ -269,6 +286,11 @@ def build_parser():
     p.add_argument("summary", type=Path)
     p.add_argument("runs", nargs="+", type=Path)
     p.set_defaults(func=_static_contact)
+    p = commands.add_parser("smooth-static")
+    p.add_argument("out", type=Path)
+    p.add_argument("summary", type=Path)
+    p.add_argument("runs", nargs="+", type=Path)
+    p.set_defaults(func=_smooth_static)
     p = commands.add_parser("trajectory")
     p.add_argument("record", type=Path)
     p.add_argument("out", type=Path)
@@ -284,7 +306,8 @@ def build_parser():
                                ("figure5", _figure5, ["critical", "summary"]),
                                ("figure6", _figure6, ["record"]),
                                ("figure7", _figure7, ["table"]),
-                               ("figure10", _figure10, ["random", "triangular"])):
+                               ("figure10", _figure10, ["random", "triangular"]),
+                               ("figure11", _figure11, ["smooth", "faceted"])):
         p = commands.add_parser(name)
         for item in inputs:
             p.add_argument(item, type=Path)
@@ -300,7 +323,7 @@ def build_parser():
 
 
 # The arguments a command writes (all others it reads); a figure also writes OUT with .pdf.
-OUTPUT_ARGUMENTS = {"critical": ("out", "summary"), "static-contact": ("out", "summary"), "figure10": ("out", "summary"),
+OUTPUT_ARGUMENTS = {"critical": ("out", "summary"), "static-contact": ("out", "summary"), "figure10": ("out", "summary"), "smooth-static": ("out", "summary"),
                     "trajectory": ("out", "summary"), "calibration": ("outdir",)}
 
 

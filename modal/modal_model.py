@@ -53,6 +53,9 @@ class ModalModel(Model):
              "contact window (1/3: the triangular lattice's; 0.289: the random network's)", float,
              minimum=POISSON_RATIO_LIMITS[0], maximum=POISSON_RATIO_LIMITS[1]),
     )
+    def poisson_ratio(self, params):
+        return params.get("poisson_ratio", defaults.POISSON_RATIO)
+
     size_knob = "modes"
     size_quantity = "mode_count"
     # a R: below 10 the wall reaches the upper half of the rim, which the rim integral leaves

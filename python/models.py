@@ -188,6 +188,13 @@ class Model:
         """The disk radius R in the model's length unit (1 where lengths are in R)."""
         return 1.0
 
+    def poisson_ratio(self, params):
+        """The Poisson ratio of the disk `params` describe (the static law's and Hertz's sigma).
+        Default: the triangular lattice's 1/3."""
+        from .defaults import POISSON_RATIO
+
+        return POISSON_RATIO
+
     def curve_label(self, params):
         """Short name of a curve in tables and summaries: 'B 437', then every knob (and dt, wall
         decay) that differs from its default: 'B 437 dt=0.00125 wall_decay=2000'."""

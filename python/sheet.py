@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 import itertools
 import json
 from pathlib import Path
+import shlex
 
 from . import models
 from .job import make_job
@@ -166,6 +167,23 @@ def expand(entry):
     keys = list(plain)
     choices = [v if isinstance(v, list) else [v] for v in plain.values()]
     return [dict(zip(keys, combo)) for combo in itertools.product(*choices)]
+
+
+def static_name(fields):
+    """The file name of a smooth_static run: A_R40_random3 (lattice random, network_seed 3),
+    L_R80_circle (rim_gap circle)."""
+    name = f"{fields['model']}_R{fields['radius']}"
+    if fields.get("lattice", "triangular") == "random":
+        name += f"_random{fields.get('network_seed', 1)}"
+    if fields.get("rim_gap", "sites") == "circle":
+        name += "_circle"
+    return name
+
+
+def press_flags(fields):
+    """`diskimpact press` flags of one smooth_static run's fields (model, radius, knobs), each
+    word quoted for the shell."""
+    return " ".join(f"--{key.replace('_', '-')} {shlex.quote(str(value))}" for key, value in fields.items())
 
 
 def tolerance_text(value):

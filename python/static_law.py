@@ -29,6 +29,7 @@ UNITS = {"load": "F/(Y R)", "compression": "h/R", "hertz": "h/R", "gerl_zippeliu
          "log_constant": "C in h = F/(pi Y) [ln(4 pi Y R/F) - C]", "contact_sites": "sites",
          "contact_width": "d0", "facet_width": "d0", "hertz_contact_width": "d0 (2b of the 2D Hertz contact)",
          "residual": "kappa d0 (largest force imbalance)", "wall_force_error": "|F_wall / F - 1|"}
+WHICH_DISK = ("lattice", "network_seed", "rim_gap")   # columns of a disk other than the triangular lattice
 HERTZ_CONSTANT = 1.0 + math.log(1.0 - defaults.POISSON_RATIO ** 2)
 GERL_ZIPPELIUS_CONSTANT = 1.0 + defaults.POISSON_RATIO
 
@@ -62,6 +63,7 @@ def measure(model, settings, loads, progress=None):
     """One row (COLUMNS) per load F/(Y R) of `model` (a registered Model that presses) with
     `settings` (its knobs and wall_decay); progress(row) after each."""
     radius = model.disk_radius(settings)
+    sigma = model.poisson_ratio(settings)   # the disk's own (a random network: 0.2886)
     rows = []
     pressed = iter(model.press(settings, loads))
     for load in loads:
@@ -69,7 +71,7 @@ def measure(model, settings, loads, progress=None):
         own = next(pressed)
         seconds = time.perf_counter() - start
         compression = own["compression"]
-        hertz, gz = hertz_compression(load), gerl_zippelius_compression(load)
+        hertz, gz = hertz_compression(load, sigma), gerl_zippelius_compression(load, sigma)
         rows.append({"model": model.name, **own, "load": load, "hertz": hertz, "gerl_zippelius": gz,
                      "deviation_hertz": compression / hertz - 1.0, "deviation_gerl_zippelius": compression / gz - 1.0,
                      "log_constant": log_constant(load, compression),
@@ -80,9 +82,12 @@ def measure(model, settings, loads, progress=None):
 
 
 def write_law(path, model, settings, loads, rows):
-    """The rows as CSV at `path` and their provenance beside it (path with .json)."""
+    """The rows as CSV at `path` and their provenance beside it (path with .json); a disk other
+    than the triangular lattice's (a random network, a circular rim) adds the columns that say so."""
     path = Path(path)
-    write_csv(path, rows, COLUMNS)
-    meta = {"model": model.name, "radius": settings.get("radius"), "loads": loads, "columns": list(COLUMNS),
+    columns = COLUMNS + tuple(name for name in WHICH_DISK if rows and name in rows[0])
+    write_csv(path, rows, columns)
+    meta = {"model": model.name, "radius": settings.get("radius"), "loads": loads, "columns": list(columns),
+            "settings": settings, "poisson_ratio": model.poisson_ratio(settings),
             "units": UNITS, "commit": git_commit(), "versions": software_versions(), **model.press_provenance()}
     path.with_suffix(".json").write_text(json.dumps(meta, indent=1) + "\n")

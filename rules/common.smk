@@ -6,7 +6,7 @@ import sys
 from diskimpact import models, paths
 from diskimpact.checkout import settle
 from diskimpact.invalid_records import marks
-from diskimpact.sheet import EXTENDED_STUDIES, build_sheet, seed_parts
+from diskimpact.sheet import EXTENDED_STUDIES, build_sheet, expand, press_flags, seed_parts, static_name
 from diskimpact.workflow_config import check_folder, results_folder
 
 if config["profile"] not in config["profiles"]:

@@ -109,6 +109,20 @@ rule figure10:
         "{ANALYSIS} figure10 {input.random:q} {input.triangular:q} {output.png:q} --summary {output.summary:q} 2> {log:q}"
 
 
+rule figure11:
+    input:
+        smooth=rules.smooth_static_table.output.table,
+        faceted=rules.static_contact_table.output.table,
+    output:
+        png=report(paths.figure_files(OUT, 11)[0], caption="../report/fig11.rst", category="Beyond the paper"),
+        pdf=paths.figure_files(OUT, 11)[1],
+    log:
+        f"{OUT}/logs/figures/figure11.log",
+    shell:
+        "{ANALYSIS} figure11 {input.smooth:q} {input.faceted:q} {output.png:q} 2> {log:q}"
+
+
 rule extended:
     input:
         (paths.figure_files(OUT, 10) + [f"{OUT}/tables/random_network_summary.json"]) if "random_network" in PROFILE else [],
+        (paths.figure_files(OUT, 11) + [f"{OUT}/tables/smooth_static_summary.json"]) if SMOOTH else [],

@@ -148,3 +148,41 @@ rule static_contact_table:
         f"{OUT}/logs/tables/static_contact.log",
     shell:
         "{ANALYSIS} static-contact {output.table:q} {output.summary:q} {input:q} 2> {log:q}"
+
+
+# Beyond the paper (`snakemake -j2 extended`): the static law on smooth rims, one job per disk.
+SMOOTH = PROFILE.get("smooth_static")
+SMOOTH_RUNS = {static_name(fields): fields for entry in (SMOOTH or {}).get("models", []) for fields in expand(entry)}
+
+
+rule smooth_static_run:
+    input:
+        lambda wc: list(models.get(SMOOTH_RUNS[wc.name]["model"]).press_inputs),
+    output:
+        csv=f"{OUT}/static/smooth/{{name}}.csv",
+        json=f"{OUT}/static/smooth/{{name}}.json",
+    log:
+        f"{OUT}/logs/static/smooth/{{name}}.log",
+    wildcard_constraints:
+        name="|".join(SMOOTH_RUNS) or "no-smooth-static",
+    params:
+        loads=" ".join(repr(x) for x in (SMOOTH or {"loads": []})["loads"]),
+        flags=lambda wc: press_flags(SMOOTH_RUNS[wc.name]),
+    threads: 1
+    resources:  # model L, R = 160, random: 90k points, their build 30 s and nine loads about 2 min
+        runtime=60,
+        mem_mb=4000,
+    shell:
+        "{DISKIMPACT} press {params.flags} --loads {params.loads} --out {output.csv:q} 2> {log:q}"
+
+
+rule smooth_static_table:
+    input:
+        [f"{OUT}/static/smooth/{name}.csv" for name in SMOOTH_RUNS],
+    output:
+        table=f"{OUT}/tables/smooth_static.csv",
+        summary=f"{OUT}/tables/smooth_static_summary.json",
+    log:
+        f"{OUT}/logs/tables/smooth_static.log",
+    shell:
+        "{ANALYSIS} smooth-static {output.table:q} {output.summary:q} {input:q} 2> {log:q}"

@@ -215,6 +215,45 @@ $defs:
             allOf:
               - {$ref: "#/$defs/entry"}
               - {required: [model, temperature, velocity, seed]}
+      smooth_static:
+        description: >
+          beyond the paper (`snakemake -j2 extended`): figure 11, the static contact law of disks with
+          a smooth rim, a random network (lattice random, each network_seed) or the triangular lattice
+          with a circular rim (model L, rim_gap circle); each entry's list values run every value
+        type: object
+        required: [loads, models]
+        additionalProperties: false
+        properties:
+          loads:
+            type: array
+            description: F/(Y R) first, last and count, log-spaced
+            minItems: 3
+            maxItems: 3
+            prefixItems:
+              - {type: number, exclusiveMinimum: 0, maximum: 0.1}
+              - {type: number, exclusiveMinimum: 0, maximum: 0.1}
+              - {type: integer, minimum: 1, maximum: 100}
+          models:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              required: [model, radius]
+              additionalProperties: false
+              properties:
+                model: {enum: [A, L]}
+                radius:
+                  type: array
+                  minItems: 1
+                  uniqueItems: true
+                  items: {type: integer, minimum: 3, maximum: 400}
+                lattice: {enum: [triangular, random]}
+                network_seed:
+                  type: array
+                  minItems: 1
+                  uniqueItems: true
+                  items: {type: integer, minimum: 1, maximum: 2147483647}
+                rim_gap: {enum: [sites, circle]}
       static_contact:
         type: object
         required: [loads, models]

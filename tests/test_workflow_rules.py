@@ -3,6 +3,7 @@ cluster profile's resources for every rule (every file an impact writes declared
 tests/test_quick_profile.py)."""
 
 import ast
+import collections
 import re
 
 import pytest
@@ -19,6 +20,7 @@ SAFE_UNQUOTED = {
     "params.high": "numbers the strict schema checked",
     "params.low": "numbers the strict schema checked",
     "params.loads": "repr of numbers the strict schema checked",
+    "params.flags": "diskimpact.sheet.press_flags: each word shlex.quote'd, values the strict schema checked",
     "params.fraction": "a number the strict schema checked",
     "params.seed": "an integer the strict schema checked",
     "params.parts": "an integer the strict schema checked",
@@ -90,3 +92,18 @@ def test_the_slurm_profile_plans_every_rule_with_a_runtime_and_a_memory(workflow
     assert {rule_stem(rule) for rule, _ in jobs} == set(names)
     missing = sorted({rule for rule, resources in jobs if not ("runtime=" in resources and "mem_mb=" in resources)})
     assert missing == []
+
+
+def test_the_extended_target_plans_the_studies_beyond_the_paper_and_all_does_not(workflow, tmp_path):
+    """`snakemake extended` (quick profile): figures 10 and 11 with their impacts and static laws;
+    rule all plans none of them. (Planned with --forceall and counted from each job's `rule NAME:`
+    line: a checkout whose deck is newer than its calibration plans only calibration points first.)"""
+    def planned(*args):
+        return collections.Counter(re.findall(r"^rule (\w+):$", workflow.snakemake("-n", *args).stdout, re.M))
+
+    extended = planned("--forceall", "extended", "--config", f"results={tmp_path}")
+    assert extended["figure10"] == extended["figure11"] == 1 and extended["smooth_static_run"] == 4
+    assert extended["smooth_static_table"] == extended["random_network_table"] == 1
+    everything = planned("--forceall", "--config", f"results={tmp_path / 'all'}")
+    assert everything["figure1"] == 1
+    assert not {"figure10", "figure11", "smooth_static_run", "random_network_table"} & set(everything)

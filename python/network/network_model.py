@@ -59,6 +59,9 @@ class SpringNetworkModel(Model):
     def disk_radius(self, params):
         return float(params["radius"])
 
+    def poisson_ratio(self, params):
+        return disks.constants(params).poisson
+
     def curve_label(self, params):
         return f"{self.name} R{params['radius']}" + self._non_default(params)
 
