@@ -2,6 +2,7 @@
 
 from collections import defaultdict
 from pathlib import Path
+import re
 
 import matplotlib
 import matplotlib.ticker
@@ -25,7 +26,7 @@ def settings_note(rows):
     family, the --tolerance it ran with, or the entry's own settings."""
     by_tolerance = defaultdict(set)
     for row in rows:
-        by_tolerance[row.get("tolerance") or ""].add(row["curve"].split(" dt=")[0])
+        by_tolerance[row.get("tolerance") or ""].add(re.sub(r" network_seed=\d+", "", row["curve"].split(" dt=")[0]))
     parts = [f"{', '.join(sorted(curves))}: --tolerance {tolerance}" if tolerance else
              f"{', '.join(sorted(curves))}: their own settings" for tolerance, curves in sorted(by_tolerance.items())]
     return "time steps: " + "; ".join(parts) + " (results/calibration)"

@@ -99,20 +99,35 @@ def figure_random_network(random_rows, triangular_rows, png_path):
             seeds = max(s["seeds"] for s in by_v.values())
             label = f"random: {names.get(role, role)}" + (f", {seeds} networks" if seeds > 1 else "")
             ax.errorbar(v, mean, yerr=spread, marker="o", ms=4, capsize=2, color=colours.get(role), label=label)
+            for x in v:
+                if by_v[x]["plastic"]:
+                    ax.annotate(f"{by_v[x]['plastic']}/{by_v[x]['seeds']} plastic", (x, by_v[x]["mean"]),
+                                textcoords="offset points", xytext=(6, -3), fontsize=6, color=colours.get(role))
         for role, curve in triangular.items():
             ax.plot(list(curve), list(curve.values()), ls="--", lw=1, color=colours.get(role),
                     label=f"triangular: {names.get(role, role)}")
         ax.set_xscale("log")
         ax.set_ylabel("coefficient of restitution $e$")
-        ax.set_title("the random isotropic network at $T = 0$ (figure 1's triangular disk dashed)")
+        ax.set_title("the random isotropic network at $T = 0$ (figure 1's triangular disk dashed)", fontsize=9)
         ax.legend(fontsize=7)
-        for disk, style in (("random", dict(marker="o", color="C0")), ("triangular", dict(marker="s", ls="--", color="0.4"))):
-            if gap[disk]:
-                v = list(gap[disk])
-                ax_gap.errorbar(v, [gap[disk][x][0] for x in v], yerr=[gap[disk][x][1] for x in v], ms=4, capsize=2,
-                                label=f"{disk} disk", **style)
+        # the gaps where every network stayed elastic (a plastic point's gap is off this scale: top panel)
+        lattice = random.get("lattice", {})
+        elastic = {v: g for v, g in gap["random"].items() if not lattice.get(v, {}).get("plastic")}
+        linearised = random.get("linearised", {})
+        continuum = random.get("continuum", {})
+        series = (("random disk: A - B", elastic, dict(marker="o", color="C0")),
+                  ("random disk: L - B", {v: (linearised[v]["mean"] - continuum[v]["mean"], linearised[v]["spread"])
+                                          for v in sorted(set(linearised) & set(continuum))},
+                   dict(marker="o", mfc="none", color="C2")),
+                  ("triangular disk: A - B", gap["triangular"], dict(marker="s", ls="--", color="0.4")))
+        for label, values, style in series:
+            if values:
+                v = list(values)
+                ax_gap.errorbar(v, [values[x][0] for x in v], yerr=[values[x][1] for x in v], ms=4, capsize=2,
+                                label=label, **style)
         ax_gap.axhline(0.0, color="k", lw=0.6)
+        ax_gap.set_ylim(-0.04, 0.05)
         ax_gap.set_xlabel("impact velocity $v/c$ (each disk's own $c$)")
-        ax_gap.set_ylabel("$e_A - e_B$")
+        ax_gap.set_ylabel("$e - e_B$ (elastic impacts)")
         ax_gap.legend(fontsize=7)
         save(fig, png_path, random_rows)
