@@ -130,20 +130,27 @@ def _static_panels(ax_law, ax_deviation, rows):
                           label=f"{label}: against Hertz")
         ax_deviation.plot(f, [r["deviation_gerl_zippelius"] for r in run], marker + line, color=colour, ms=4,
                           lw=0.8, mfc="none", label=f"{label}: against Gerl-Zippelius (open)")
-    ax_law.set_xscale("log")
-    ax_law.set_yscale("log")
-    ax_law.set_xlabel("static load $F/(YR)$ (a body force balanced by the wall)")
-    ax_law.set_ylabel("compression $h/R$")
-    ax_law.set_title("static contact law")
-    ax_law.legend(fontsize=7)
-    ax_deviation.axhline(0.0, color="k", lw=0.8)
-    ax_deviation.set_xscale("log")
-    ax_deviation.set_xlabel("static load $F/(YR)$")
-    ax_deviation.set_ylabel(r"$h / h_{\mathrm{law}} - 1$")
-    ax_deviation.set_title("lattice against the laws (filled: Hertz, open: G-Z)")
+    static_axes(ax_law, ax_deviation, "static load $F/(YR)$ (a body force balanced by the wall)", "static contact law",
+                r"$h / h_{\mathrm{law}} - 1$", "lattice against the laws (filled: Hertz, open: G-Z)", 7)
     handles, labels = ax_deviation.get_legend_handles_labels()
     keep = [k for k, text in enumerate(labels) if text.endswith("Hertz")]
     ax_deviation.legend([handles[k] for k in keep], [labels[k].replace(": against Hertz", "") for k in keep], fontsize=7)
+
+
+def static_axes(ax_law, ax_deviation, law_xlabel, law_title, deviation_ylabel, deviation_title, fontsize):
+    """The axes of a static law's two panels: h/R against the load (log-log, its legend) and the
+    deviation from a law against the load (log), with their labels and titles."""
+    ax_law.set_xscale("log")
+    ax_law.set_yscale("log")
+    ax_law.set_xlabel(law_xlabel)
+    ax_law.set_ylabel("compression $h/R$")
+    ax_law.set_title(law_title)
+    ax_law.legend(fontsize=fontsize)
+    ax_deviation.axhline(0.0, color="k", lw=0.8)
+    ax_deviation.set_xscale("log")
+    ax_deviation.set_xlabel("static load $F/(YR)$")
+    ax_deviation.set_ylabel(deviation_ylabel)
+    ax_deviation.set_title(deviation_title)
 
 
 def figure_contact_time(rows, theory_rows, fit, png_path):

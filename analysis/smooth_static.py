@@ -85,7 +85,7 @@ def figure_smooth_static(rows, faceted_rows, png_path):
     from diskimpact.hertz import gerl_zippelius_compression, hertz_compression
     from diskimpact.network.disks import RANDOM, TRIANGULAR
 
-    from .figures import STYLE, plt, save
+    from .figures import STYLE, plt, save, static_axes
 
     all_curves = curves(list(rows) + [r for r in faceted_rows if kind_of(r) == "faceted"])
     radii = sorted({radius for _, _, radius in all_curves})
@@ -113,16 +113,8 @@ def figure_smooth_static(rows, faceted_rows, png_path):
                 ax.errorbar(f, h, yerr=spread, marker=marker, ls=line, color=colour, ms=4, lw=0.8, capsize=2,
                             fillstyle=filled, label=label)
             ax_dev.plot(f, dev, marker=marker, ls=line, color=colour, ms=4, lw=0.8, fillstyle=filled, label=label)
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("static load $F/(YR)$ (each disk's own $Y$)")
-        ax.set_ylabel("compression $h/R$")
-        ax.set_title("static law on smooth rims")
-        ax.legend(fontsize=6)
-        ax_dev.axhline(0.0, color="k", lw=0.8)
-        ax_dev.set_xscale("log")
-        ax_dev.set_xlabel("static load $F/(YR)$")
-        ax_dev.set_ylabel(r"$h / h_{\mathrm{Hertz}} - 1$ (each disk's own $\sigma$)")
-        ax_dev.set_title("against the 2D Hertz law (faceted: figure 2's lattice)")
+        static_axes(ax, ax_dev, "static load $F/(YR)$ (each disk's own $Y$)", "static law on smooth rims",
+                    r"$h / h_{\mathrm{Hertz}} - 1$ (each disk's own $\sigma$)",
+                    "against the 2D Hertz law (faceted: figure 2's lattice)", 6)
         ax_dev.legend(fontsize=6)
         save(fig, png_path)
