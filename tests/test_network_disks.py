@@ -186,3 +186,20 @@ def test_model_l_impacts_on_a_circular_rim():
 def test_a_circular_rim_where_it_means_nothing_is_refused(fields, message):
     with pytest.raises(SceneError, match=message):
         Scene(model="L", impact_velocity=0.1, radius=6, **fields)
+
+
+def test_a_network_that_cannot_be_built_stops_the_command_line_with_one_line(monkeypatch, tmp_path, capsys):
+    """A Delaunay bond longer than allowed is a build error, answered as bad input (exit 2, one
+    line, nothing written), never a silent long spring (MAX_BOND lowered to make one)."""
+    from diskimpact.network import random_network
+
+    monkeypatch.setattr(random_network, "MAX_BOND", 1.0)
+    monkeypatch.setattr(random_network.delaunay_bonds, "__defaults__", (1.0,))
+    disks._random_disk.cache_clear()
+    argv = ["impact", "--model", "L", "--lattice", "random", "--network-seed", "9", "--radius", "5", "--velocity", "0.1",
+            "--out", str(tmp_path / "r.json")]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "longer than the 1 d0 allowed" in err[0], err
+    assert list(tmp_path.iterdir()) == []
+    disks._random_disk.cache_clear()

@@ -21,6 +21,7 @@ import math
 
 import numpy as np
 
+from ..models import SceneError
 from .lattice import LatticeDisk, triangles_from_bonds
 
 MIN_SPACING = 0.7375   # d0: the interior's minimum distance (the lattice's density, 2/sqrt(3) d0^-2)
@@ -30,8 +31,9 @@ MAX_SEED = 2**31 - 1
 CANDIDATES = 30        # Bridson's candidates per active point
 
 
-class NetworkBuildError(ValueError):
-    """A random network that cannot be built as asked (a long bond, a disk too small)."""
+class NetworkBuildError(SceneError):
+    """A random network that cannot be built as asked (a long bond, a disk too small): bad input,
+    so the command line answers it as it answers any impossible scene (one line, exit 2)."""
 
 
 def check_seed(network_seed):
