@@ -171,6 +171,14 @@ calibration:                    # table: where it is written (default results/ca
           reference: {wall_form: lepton}
           values: [501, 2001, 8001]
           velocities: [0.01, 0.1, 0.3]
+    - name: A_random_R20                  # the random network disk (lattice random): any network_seed, R >= 20
+      scene: {model: A, radius: 20, lattice: random, network_seed: 1}
+      velocities: [0.002, 0.01, 0.05, 0.1]
+      ladders:
+        - knob: dt
+          reference: 8.0e-4
+          values: [1.6e-3, 3.2e-3, 6.4e-3, 1.28e-2, 2.56e-2, 5.12e-2, 8.0e-2]
+          tunable: true
     - name: A_R40                         # figure 3's disks: the contact time at R = 40 (R = 20's does not carry over)
       scene: {model: A, radius: 40}
       velocities: [0.005, 0.01, 0.03, 0.1, 0.2]

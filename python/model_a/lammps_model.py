@@ -59,9 +59,12 @@ class LatticeModel(SpringNetworkModel):
         frequencies that limit it do not depend on R); the nearest calibrated radius below is
         used (calibration_distance). This is an assumption, and it failed once: the contact time
         at R = 60 moved by 2e-3 with a step whose R = 20 error was 2e-4, so figure 3's disks have
-        their own calibration at R = 40, and the verification rule checks the rest."""
+        their own calibration at R = 40, and the verification rule checks the rest. A step
+        calibrated on one random network is taken to hold for every other network_seed."""
         if name == "radius":
             return value >= calibrated
+        if name == "network_seed":   # one random network's step for any other: the same bond and wall
+            return True              # statistics (an assumption like the radius's; `snakemake verify` checks it)
         return super().calibration_covers(name, calibrated, value)
 
     def calibration_distance(self, calibrated, params):
