@@ -240,3 +240,14 @@ def test_a_sample_group_of_the_sheet_predicts_the_standard_error_of_its_own_mean
               seeds=tuple(range(1, 11)), tolerance="standard_error=0.25")
     job = row.job(_spread_table(tmp_path, 0.01))
     assert job["tolerance"]["samples"] == 10 and job["scene"]["dt"] == 6.4e-3
+
+
+def test_the_random_networks_calibration_covers_every_network_and_only_random_ones():
+    """The committed table's A_random_R20 (network 1) chooses the step of a random disk of any
+    network_seed and R >= 20; a triangular disk keeps A_R20's choice, a smaller random disk has none."""
+    random = Scene(model="A", impact_velocity=0.01, radius=20, lattice="random", network_seed=4)
+    choice = tolerance.choose(random, tolerance.parse_tolerance("1e-4"))
+    assert choice.base == "A_random_R20" and not choice.fallback and choice.settings["dt"] > 0.0016
+    triangular = tolerance.choose(random.with_(lattice="triangular", network_seed=1), tolerance.parse_tolerance("1e-4"))
+    assert triangular.base == "A_R20"
+    assert tolerance.choose(random.with_(radius=10), tolerance.parse_tolerance("1e-4")).fallback
