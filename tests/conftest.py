@@ -37,10 +37,12 @@ def stubbed_runs(monkeypatch):
     import build_disk by name are imported first, so that none of them keeps the stub."""
     import diskimpact.linear.linear_model  # noqa: F401
     import diskimpact.model_a.lammps_model  # noqa: F401
+    import diskimpact.network.disks  # noqa: F401
     import diskimpact.network.pressing  # noqa: F401
 
     monkeypatch.setattr("diskimpact.cli.run_impact", would_run)
     monkeypatch.setattr("diskimpact.network.lattice.build_disk", would_run)
+    monkeypatch.setattr("diskimpact.network.disks.disk", would_run)   # the disk of a scene (cached) as well
 
 
 @pytest.fixture(scope="session")

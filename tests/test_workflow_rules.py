@@ -84,7 +84,7 @@ def test_the_paper_profile_plans_every_impact_and_figure(workflow, tmp_path):
 @pytest.mark.slow
 def test_the_slurm_profile_plans_every_rule_with_a_runtime_and_a_memory(workflow, tmp_path):
     pytest.importorskip("snakemake_executor_plugin_slurm", reason="pip install -e .[slurm]")
-    result = workflow.snakemake("--profile", str(workflow.folder / "profiles" / "slurm"), "-n", "--forceall", "all",
+    result = workflow.snakemake("--profile", str(workflow.folder / "profiles" / "slurm"), "-n", "--forceall", "all", "extended",
                                 "calibrate", "verify", "--config", "profile=quick", f"results={tmp_path}")
     jobs = dry_run_jobs(result.stdout, "resources:")
     names = list(rule_names())
