@@ -83,6 +83,9 @@ def run(disk, scene, trajectory=None):
         if temperature > 0:
             velocity += thermal_velocities(rest, temperature, scene.seed)
     velocity[:, 1] -= v
+    tangential = disks.lattice_tangential_velocity(scene)
+    if tangential:
+        velocity[:, 0] += tangential   # an oblique impact: the disk moves along the wall (+x) as well
     n = len(x)
     # the sites the wall acts on: all (model A's wall) or the rim, those with fewer than 6 bonds
     walled = None if scene.wall_sites == "all" else np.flatnonzero(disk.coordination() < 6)
@@ -143,11 +146,23 @@ def run(disk, scene, trajectory=None):
     if not over:
         raise ContactNotOverError(f"model L, v = {v} c: contact not over after {scene.max_steps} steps")
     series = dict(zip(("time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift"), map(np.array, zip(*rows))))
-    result = {"cor": vcm / v, "steps": step, "gap": gap, "drift": drift, "reach": reach, "excursion": excursion,
+    if tangential:
+        result_oblique = {"vx_after": float(velocity[:, 0].mean()), "omega_after": spin(x, velocity)}
+    else:
+        result_oblique = {}
+    result = result_oblique | {"cor": vcm / v, "steps": step, "gap": gap, "drift": drift, "reach": reach, "excursion": excursion,
               "free_steps": free,
               "start_height": start_height, "wall_sites": n if walled is None else len(walled),
               "frames": 0 if dump is None else dump.writer.frames}
     return result, series, x
+
+
+def spin(positions, velocities):
+    """The angular velocity (counter-clockwise, lattice units) of points of unit mass about their
+    centre of mass: L_z / I_z."""
+    r = positions - positions.mean(axis=0)
+    u = velocities - velocities.mean(axis=0)
+    return float(np.sum(r[:, 0] * u[:, 1] - r[:, 1] * u[:, 0]) / np.sum(r * r))
 
 
 def _free_run(rest, stiffness, velocity, dt, every, steps):

@@ -82,6 +82,8 @@ class LinearLatticeModel(SpringNetworkModel):
         problems = []
         if scene.temperature > 0:
             problems.append("T = 0 (it leaves out the rotation)")
+        if scene.angle > 0:
+            problems.append("a head-on impact, angle 0 (it leaves out the translation along the wall)")
         if scene.lattice != "triangular":
             problems.append("the triangular lattice (a random network has no mirror axis)")
         elif float(scene.lattice_angle) % 30 != 0:

@@ -69,10 +69,10 @@ class ModalModel(Model):
         v = 0.319 c at sigma = 1/3 (0.323 c at 0.289); an explicit quadrature spacing must keep
         the rim arrays in memory."""
         limit = _velocity_limit(scene.poisson_ratio)
-        if scene.impact_velocity >= limit:
-            raise SceneError(f"impact_velocity (model B) must be below {limit:.3f} c, where the 2D Hertz "
-                             f"estimate of its contact window ends (a compression of R/2), "
-                             f"got {scene.impact_velocity!r}")
+        if scene.normal_velocity >= limit:
+            raise SceneError(f"impact_velocity (model B){' times cos(angle)' if scene.angle else ''} must be below "
+                             f"{limit:.3f} c, where the 2D Hertz estimate of its contact window ends (a compression "
+                             f"of R/2), got {scene.normal_velocity!r}")
         spacing = scene.quadrature_spacing
         if spacing is not None and scene.modes * math.pi / spacing > MAX_QUADRATURE_ENTRIES:
             raise SceneError(f"quadrature_spacing (model B) {spacing!r} rad with {scene.modes} modes needs "

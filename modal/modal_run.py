@@ -7,6 +7,7 @@ import sys
 import numpy as np
 
 from .. import contact
+from ..oblique import oblique_results, oblique_units
 from ..record import Configuration, ImpactResult
 from . import hamiltonian, integrate, mode_tables, modes, rim, sites, thermal
 from .schemes import INTEGRATORS
@@ -21,7 +22,15 @@ def run_modal_impact(scene, verbose=False, table=None, dump=None):
     dump: a diskimpact.trajectory.TrajectoryRequest: the sites of sites.polar_grid written at
     step 0, every dump.every steps and the last, and the ImpactResult's trajectory says what
     they are; None: no trajectory (the run is the same either way). A given table must have the
-    scene's Poisson ratio (ValueError otherwise): the record says the scene's."""
+    scene's Poisson ratio (ValueError otherwise): the record says the scene's.
+
+    An oblique scene runs as the head-on impact at its normal speed |v| cos(psi): the flat wall is
+    frictionless and pushes each rim point along y by its height alone, which the motion along
+    the wall does not change, so the centre keeps v_t exactly; and the modes are the symmetric
+    ones, with no rotation among them, so the disk leaves without spin (oblique.py's measures)."""
+    oblique = scene
+    if scene.angle:
+        scene = scene.with_(impact_velocity=scene.normal_velocity, angle=0.0)
     selection = "given table" if table is not None else (
         "paper box" if mode_tables.paper_truncation(scene.modes) else "lowest frequencies")
     if table is None:
@@ -50,6 +59,8 @@ def run_modal_impact(scene, verbose=False, table=None, dump=None):
               file=sys.stderr)
     result = _impact_result(scene, table, selection, system, trajectory, start_height, estimate,
                             restarts, q0)
+    result.results |= oblique_results(oblique, result.cor, oblique.tangential_velocity, 0.0)
+    result.units |= oblique_units(oblique)
     if dump is not None:
         result.trajectory = sites.trajectory_sites(grid, frames, dump.every)
     return result

@@ -32,7 +32,7 @@ from .scene import MAX_TEMPERATURE, MIN_VELOCITY, SHARED_FIELDS, Scene, SceneErr
 from .trajectory import check_every
 
 # The flags a --scene job (diskimpact.job) replaces.
-SCENE_FLAGS = ("model", "velocity", "temperature", "seed", "dt", "wall_decay", "tolerance", "calibration", "tag",
+SCENE_FLAGS = ("model", "velocity", "angle", "temperature", "seed", "dt", "wall_decay", "tolerance", "calibration", "tag",
                "trajectory")
 LONG_RUN_SECONDS = 60  # a command expected to run longer says so first
 EXIT_BAD_INPUT = 2
@@ -113,7 +113,10 @@ def _add_scene_arguments(parser):
                              '"seeds": [...] (sweep), "trajectory": EVERY or null}; the workflow writes it')
     parser.add_argument("--model", default=None, help=f"one of {', '.join(models.names())} "
                                                       "(`diskimpact models` lists them)")
-    parser.add_argument("--velocity", type=float, default=None, help="impact velocity v/c (> 0)")
+    parser.add_argument("--velocity", type=float, default=None, help="impact speed |v|/c (> 0); with --angle its "
+                        "normal part is |v| cos(angle)")
+    parser.add_argument("--angle", type=float, default=None, metavar="PSI",
+                        help="incidence angle from the wall normal, degrees, in [0, 90) (default 0: head-on)")
     parser.add_argument("--temperature", type=float, default=None, help="T/T0 (default 0)")
     parser.add_argument("--dt", type=float, default=None,
                         help="time step in the model's time unit (default: the model's paper value)")
@@ -214,7 +217,7 @@ def _scene_of_flags(args, seed):
     if args.model is None or args.velocity is None:
         raise SceneError("give --model and --velocity (or the whole job as --scene FILE)")
     knobs = _given_knobs(args)
-    scene = Scene(model=args.model, impact_velocity=args.velocity,
+    scene = Scene(model=args.model, impact_velocity=args.velocity, angle=0.0 if args.angle is None else args.angle,
                   temperature=0.0 if args.temperature is None else args.temperature,
                   seed=seed, dt=args.dt, wall_decay=args.wall_decay, **knobs)
     if args.tolerance is None:

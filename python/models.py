@@ -148,7 +148,7 @@ class Model:
         underestimate: on 2205 recorded runs of models A, B and L it stays below the steps taken
         (up to 0.95 of them, model B at v = 0.001 c). Lengths in length_unit, c = 1.
         """
-        v = scene.impact_velocity
+        v = scene.normal_velocity   # the speed towards the wall
         way = 2.0 * math.log(1.0 / scene.gap_tolerance) / (scene.wall_decay * v)
         contact = 0.5 * math.pi * self.disk_radius(scene.to_dict()) * math.sqrt(math.log(4.0 / v))
         return (way + contact) / scene.dt
@@ -279,7 +279,7 @@ class Model:
 
 
 # Names a knob may not take: the shared scene fields, the workflow's entry keys, Scene attributes.
-RESERVED = {"model", "velocity", "impact_velocity", "temperature", "seed", "dt", "wall_decay",
+RESERVED = {"model", "velocity", "impact_velocity", "angle", "normal_velocity", "tangential_velocity", "temperature", "seed", "dt", "wall_decay",
             "wall_strength", "wall_strength_ratio", "gap_tolerance", "energy_drift_bound",
             "sample_every", "max_steps", "knobs", "spec", "with_", "to_dict", "vary", "thermal",
             "tag", "out", "seeds", "verbose", "none"}

@@ -12,17 +12,23 @@ from types import MappingProxyType
 from . import defaults, models
 from .models import SceneError, is_number
 
-__all__ = ["Scene", "SceneError", "MIN_VELOCITY", "MAX_TEMPERATURE", "check_step_budget"]
+__all__ = ["Scene", "SceneError", "MIN_VELOCITY", "MAX_TEMPERATURE", "MAX_ANGLE", "NEWER_FIELDS", "check_step_budget"]
+
+# Shared fields added after records were written: a record without one ran at its default.
+NEWER_FIELDS = ("angle",)
 
 MIN_VELOCITY = 1e-6
 MAX_TEMPERATURE = 1.0  # T0 = m c^2 / k_B: thermal speeds of c tear any disk apart
 MAX_DT = 1.0           # model time units, as the config's schema bounds it (its ladders stop at 0.08)
 
-FLOAT_FIELDS = ("impact_velocity", "temperature", "dt", "wall_decay", "wall_strength_ratio", "gap_tolerance",
-                "energy_drift_bound")
+FLOAT_FIELDS = ("impact_velocity", "angle", "temperature", "dt", "wall_decay", "wall_strength_ratio",
+                "gap_tolerance", "energy_drift_bound")
+MAX_ANGLE = 90.0       # degrees from the wall normal, exclusive: at 90 the disk slides past
 SHARED_FIELDS = {
     # name: (default, unit, meaning)
-    "impact_velocity": (None, "c", "speed towards the wall at y = 0, > 0"),
+    "impact_velocity": (None, "c", "the disk's speed |v| before the impact, > 0 (its normal part |v| cos(angle))"),
+    "angle": (0.0, "degrees", "incidence angle psi from the wall normal, in [0, 90): the disk moves along +x "
+              "at |v| sin(psi) and towards the wall at |v| cos(psi)"),
     "temperature": (0.0, "T0 = m c^2 / k_B", "temperature of the initial internal motion"),
     "seed": (1, "1", "seed of the initial internal motion"),
     "dt": (None, "model time unit", "time step; None takes the model's paper value"),
@@ -98,6 +104,16 @@ class Scene:
         return models.get(self.model)
 
     @property
+    def normal_velocity(self):
+        """|v| cos(psi): the speed towards the wall (c), the one the normal COR divides by."""
+        return self.impact_velocity * math.cos(math.radians(self.angle))
+
+    @property
+    def tangential_velocity(self):
+        """|v| sin(psi): the speed along the wall, +x (c)."""
+        return self.impact_velocity * math.sin(math.radians(self.angle))
+
+    @property
     def wall_strength(self):
         """V0 = wall_strength_ratio * a, in the model's energy unit per wall point."""
         return self.wall_strength_ratio * self.wall_decay
@@ -126,6 +142,11 @@ def _validate_shared(scene):
     _require(v >= MIN_VELOCITY, f"impact_velocity must be >= {MIN_VELOCITY:g} c "
                                 f"(slower contacts are all wall), got {v!r}")
     _require(v < 1, f"impact_velocity must be below the sound speed c, got {v!r}")
+    psi = scene.angle
+    _require(is_number(psi) and 0 <= psi < MAX_ANGLE,
+             f"angle must be a number in [0, {MAX_ANGLE:g}) degrees from the wall normal, got {psi!r}")
+    _require(scene.normal_velocity >= MIN_VELOCITY, f"the normal speed |v| cos(angle) must be >= {MIN_VELOCITY:g} c, "
+                                                   f"got {scene.normal_velocity:.3g} (v = {v!r}, angle = {psi!r})")
     _require(is_number(scene.temperature) and 0 <= scene.temperature <= MAX_TEMPERATURE,
              f"temperature must be a number in [0, {MAX_TEMPERATURE:g}] (units of T0), got {scene.temperature!r}")
     _require(isinstance(scene.seed, int) and not isinstance(scene.seed, bool) and 0 < scene.seed < 2**31,

@@ -42,7 +42,8 @@ def deck_variables(scene, datafile, tablefile, out_prefix, trajectory=None):
     dump = {} if trajectory is None else {"trajectory": str(trajectory.every),
                                           "trajectoryfile": deck_word(trajectory.path)}
     return dump | {
-        "v": repr(float(disks.lattice_velocity(scene))),     # lattice units: the network's c times v/c
+        "v": repr(float(disks.lattice_velocity(scene))),     # lattice units: the network's c times v/c (normal)
+        "vt": repr(float(disks.lattice_tangential_velocity(scene))),   # along the wall, +x (0: head-on)
         "T": repr(float(disks.lattice_temperature(scene))),
         "seed": str(scene.seed),
         "dt": repr(float(scene.dt)),

@@ -73,8 +73,13 @@ def _random_disk(radius, network_seed):
 
 
 def lattice_velocity(scene):
-    """The scene's impact velocity in lattice units, d0 sqrt(kappa / m): v/c times its network's c."""
-    return scene.impact_velocity * constants(scene.to_dict()).sound_speed
+    """The scene's normal speed |v| cos(psi) in lattice units, d0 sqrt(kappa / m): v/c times its network's c."""
+    return scene.normal_velocity * constants(scene.to_dict()).sound_speed
+
+
+def lattice_tangential_velocity(scene):
+    """The scene's speed along the wall |v| sin(psi) in lattice units (0 head-on)."""
+    return scene.tangential_velocity * constants(scene.to_dict()).sound_speed
 
 
 def lattice_temperature(scene):

@@ -11,6 +11,7 @@ import numpy as np
 from .. import contact
 from .. import units as units_
 from ..models import Knob, Model, SceneError
+from ..oblique import oblique_results, oblique_units
 from ..record import Configuration, ImpactResult
 from ..trajectory import TrajectorySites
 from .lattice import lattice_indices, plastic_measures, triangles
@@ -84,7 +85,7 @@ class SpringNetworkModel(Model):
             raise SceneError(f"a thermal disk runs free for {steps} steps before it is placed "
                              f"({start_gap.FREE_RUN_TIME:g} sqrt(m/kappa) at dt = {scene.dt:g}), not fewer than "
                              f"max_steps = {scene.max_steps}: raise max_steps or the time step")
-        approach = start_gap.approach_steps(scene.temperature, scene.impact_velocity, scene.dt)
+        approach = start_gap.approach_steps(scene.temperature, scene.normal_velocity, scene.dt)
         if approach >= scene.max_steps:
             raise SceneError(f"a thermal disk cannot be placed within max_steps = {scene.max_steps}: it starts "
                              f"{start_gap.THERMAL_MARGIN:g} sqrt(T/T0) = "
@@ -99,7 +100,7 @@ class SpringNetworkModel(Model):
         (start_gap; the same in any unit of velocity)."""
         return (super().step_estimate(scene) / disks.constants(scene.to_dict()).sound_speed
                 + start_gap.free_steps(scene.temperature, scene.dt, scene.sample_every)
-                + start_gap.approach_steps(scene.temperature, scene.impact_velocity, scene.dt))
+                + start_gap.approach_steps(scene.temperature, scene.normal_velocity, scene.dt))
 
     def run_work(self, scene):
         """The triangular disk's sites (a random disk of the same R has as many to 2 %, without a build)."""
@@ -139,7 +140,9 @@ def check_network(scene):
 def network_result(scene, disk, run, series, final_positions, settings, units, versions=None):
     """The ImpactResult of one run of `disk`.
 
-    run: {cor, steps, drift (final, relative)}; series: arrays time, ycm, vcm, ymin (heights
+    run: {cor, steps, drift (final, relative), and for an oblique scene vx_after and
+    omega_after, the centre's velocity along the wall and the spin after it in lattice units};
+    series: arrays time, ycm, vcm, ymin (heights
     above the wall), force (on the disk from the wall), drift, in lattice units; settings and
     units: the model's own, added to those every network run has. Times and forces are
     reported in the network's own R / c and Y R (disks.constants).
@@ -175,8 +178,10 @@ def network_result(scene, disk, run, series, final_positions, settings, units, v
         settings={"n_points": disk.n_points, "temperature_points": disk.n_points, "n_bonds": int(len(disk.bonds)),
                   "rim_depth": disk.rim_depth, "contact_force_fraction": contact.CONTACT_FORCE_FRACTION}
         | settings,
-        results={"contact_time_lattice": lattice_contact} | plastic_measures(disk, final_positions, tris),
-        units={"rim_depth": "d0", "contact_time_lattice": "sqrt(m / kappa)", "max_bond_strain": "1",
+        results={"contact_time_lattice": lattice_contact} | plastic_measures(disk, final_positions, tris)
+        | oblique_results(scene, run["cor"], run.get("vx_after", 0.0) / elastic.sound_speed,
+                          run.get("omega_after", 0.0) * radius / elastic.sound_speed),
+        units=oblique_units(scene) | {"rim_depth": "d0", "contact_time_lattice": "sqrt(m / kappa)", "max_bond_strain": "1",
                "shape_residual": "d0", "inverted_triangles": "triangles",
                "contact_force_fraction": "of the peak force"} | units,
         versions=versions or {},

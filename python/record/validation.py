@@ -20,7 +20,7 @@ import numpy as np
 
 from .. import models, paths
 from ..errors import InstabilityError
-from ..scene import Scene
+from ..scene import NEWER_FIELDS, Scene
 from .types import OLD_SCHEMAS, RECORD_UNITS, SCHEMA, SERIES_KEYS, SHARED_MEASURES, ImpactRecord, param_units
 
 SCHEMA_FILE = "record.schema.json"  # schemas/, shipped as package data (diskimpact.paths.schema)
@@ -258,7 +258,7 @@ def _scene_problems(data, spec):
     problems = []
     rebuilt = scene.to_dict()
     # knobs newer than the record ran at their defaults; the size knob names the curve, it is never newer
-    newer = {knob.name for knob in spec.knobs if knob.name != spec.size_knob} - set(params)
+    newer = ({knob.name for knob in spec.knobs if knob.name != spec.size_knob} | set(NEWER_FIELDS)) - set(params)
     if {k: v for k, v in rebuilt.items() if k not in newer} != params:
         problems.append("params are not those of the scene they build (a field changed type)")
     if not math.isclose(_number_or_nan(data["derived"]["wall_strength"]), scene.wall_strength, rel_tol=1e-12):
