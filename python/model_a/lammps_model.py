@@ -28,6 +28,7 @@ from .deck_files import WALL_TABLE_POINTS, write_disk_data, write_wall_table
 
 DECK = paths.deck("impact_A.lmp")
 WALL_FORMS = ("table", "lepton")
+TARGETS = ("wall", "block", "held block")
 SERIES_COLUMNS = ("step", "time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift")
 
 
@@ -49,8 +50,18 @@ class LatticeModel(SpringNetworkModel):
         NETWORK_SEED,
         Knob("bond_quartic", 0.0, "kappa / d0^2", "k_b of the springs V = kappa x^2/2 + k_b x^4/4 in the stretch "
              "x = r - r0 (Kuninaka and Hayakawa's nonlinear springs; 0: harmonic)", minimum=0.0, maximum=1e6),
+        Knob("target", "wall", "", "wall: the rigid flat wall; block: a triangular block of the network, its sides "
+             "and bottom held (lammps_inputs/impact_target_A.lmp); held block: the same block with every site held "
+             "(the same interface, rigid)", str, choices=TARGETS),
+        Knob("target_width", 8.0, "R", "target block: its width", minimum=2.0, maximum=50.0),
+        Knob("target_thickness", 2.0, "R", "target block: its thickness", minimum=0.25, maximum=20.0),
+        Knob("target_stiffness", 1.0, "kappa", "target block: its spring constant over the disk's, k_w/k_d",
+             minimum=0.01, maximum=100.0),
+        Knob("target_decay", 3.0, "1 / d0", "target block: a of the disk-block repulsion V0 exp(-a r) per site "
+             "pair, V0 = wall_strength_ratio a (a <= 3 keeps the lattice's surface smooth: "
+             "benchmarks/target_surface.py)", minimum=1.0, maximum=10.0),
     )
-    inputs = ("lammps_inputs/impact_A.lmp",)
+    inputs = ("lammps_inputs/impact_A.lmp", "lammps_inputs/impact_target_A.lmp")
     # benchmarks/run_cost.py: R = 4 to 30 at T = 0 (LAMMPS, its wall table, the sampling in Python)
     run_cost = RunCost(step_seconds=6.0e-6, work_seconds=8.0e-8, memory_base=68e6, memory_per_work=1400)
 
@@ -105,6 +116,8 @@ class LatticeModel(SpringNetworkModel):
     def run(self, scene, verbose=False, trajectory=None):
         """Run one impact; raises InstabilityError or ContactNotOverError (no COR then).
         trajectory: a TrajectoryRequest, the deck's own dump of every site (see the deck)."""
+        if scene.target != "wall":
+            return self._run_on_block(scene, verbose, trajectory)
         disk, datafile = _disk_file(scene.radius, float(scene.lattice_angle), scene.lattice, scene.network_seed,
                                     float(scene.bond_quartic))
         tablefile = _table_file(scene.wall_decay, scene.wall_strength, scene.table_points)
@@ -124,6 +137,28 @@ class LatticeModel(SpringNetworkModel):
             impact.trajectory = lattice_trajectory(impact, len(frame_steps(result["steps"], trajectory.every)),
                                                    trajectory.every)
         return impact
+
+
+    def _run_on_block(self, scene, verbose, trajectory):
+        from .block_run import run_on_block
+
+        if trajectory is not None:
+            raise SceneError("model A on a target block writes no trajectory yet")
+        disk = disks.disk(scene.to_dict())
+        result, series, positions, settings, units, version = run_on_block(scene, disk, verbose)
+        return network_result(scene, disk, result, series, positions, settings, units,
+                              {"lammps": str(version), "lammps_wheel": importlib.metadata.version("lammps")},
+                              results=result.pop("results"))
+
+    def validate(self, scene):
+        """The network's checks, and a target block that can hold the impact."""
+        super().validate(scene)
+        if scene.target == "wall":
+            return
+        if scene.temperature > 0:
+            raise SceneError("model A on a target block takes T = 0 (its start leaves no room for thermal dips yet)")
+        if scene.target_width * scene.radius < 2 * scene.radius + 2:
+            raise SceneError("the target block must be wider than the disk")
 
 
 MODEL = LatticeModel()

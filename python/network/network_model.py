@@ -137,14 +137,15 @@ def check_network(scene):
                          "(its sites with fewer than 6 bonds); lattice random takes wall_sites all")
 
 
-def network_result(scene, disk, run, series, final_positions, settings, units, versions=None):
+def network_result(scene, disk, run, series, final_positions, settings, units, versions=None, results=None):
     """The ImpactResult of one run of `disk`.
 
     run: {cor, steps, drift (final, relative), and for an oblique scene vx_after and
     omega_after, the centre's velocity along the wall and the spin after it in lattice units};
     series: arrays time, ycm, vcm, ymin (heights
     above the wall), force (on the disk from the wall), drift, in lattice units; settings and
-    units: the model's own, added to those every network run has. Times and forces are
+    units: the model's own, added to those every network run has; results: the model's own
+    measures beside the network's (a target's energy). Times and forces are
     reported in the network's own R / c and Y R (disks.constants).
     """
     radius = disk.radius
@@ -180,7 +181,7 @@ def network_result(scene, disk, run, series, final_positions, settings, units, v
         | settings,
         results={"contact_time_lattice": lattice_contact} | plastic_measures(disk, final_positions, tris)
         | oblique_results(scene, run["cor"], run.get("vx_after", 0.0) / elastic.sound_speed,
-                          run.get("omega_after", 0.0) * radius / elastic.sound_speed),
+                          run.get("omega_after", 0.0) * radius / elastic.sound_speed) | (results or {}),
         units=oblique_units(scene) | {"rim_depth": "d0", "contact_time_lattice": "sqrt(m / kappa)", "max_bond_strain": "1",
                "shape_residual": "d0", "inverted_triangles": "triangles",
                "contact_force_fraction": "of the peak force"} | units,

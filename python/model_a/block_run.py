@@ -1,0 +1,94 @@
+"""Model A on a deformable target (issue 22): one run of lammps_inputs/impact_target_A.lmp.
+
+The disk and the block (diskimpact.network.target) go into one data file, the disk lifted to
+where its interaction with the block is gap_tolerance m v^2/2 per disk site (the flat wall's
+start rule, summed); the deck runs them, and what it wrote becomes the run's result dict and
+series, as impact_A.lmp's do, plus the block's energy at the end.
+"""
+
+import hashlib
+import math
+from pathlib import Path
+import tempfile
+
+import numpy as np
+
+from .. import paths
+from ..contact import contact_time
+from ..errors import ContactNotOverError
+from ..network import disks
+from ..network.target import build_target, start_lift, wave_return_time
+from .deck import deck_word, run_deck
+from .deck_files import target_data_text
+
+DECK = paths.deck("impact_target_A.lmp")
+TRUNCATION = 14.0        # the cutoff reaches e^-14 of the push past the contact's heights
+SMALLEST_PUSH = 1e-4     # kappa d0: the smallest per-site push whose height the cutoff must clear
+HELD = "held block"      # the target choice whose every site is held: the same interface, rigid
+
+
+def interaction_cutoff(decay):
+    """d0: the height where one site alone pushes with SMALLEST_PUSH, plus TRUNCATION / a (a cutoff
+    nearer corrugates the surface by itself, benchmarks/target_surface.py), plus 1 d0."""
+    strength = 0.5 * decay
+    return (math.log(decay * strength / SMALLEST_PUSH) + TRUNCATION) / decay + 1.0
+
+
+def run_on_block(scene, disk, verbose=False):
+    """(result dict, series dict, final disk positions, settings, units, LAMMPS version) of one
+    impact of `scene` on its target block."""
+    radius = disk.radius
+    block = build_target(scene.target_width * radius, scene.target_thickness * radius)
+    if scene.target == HELD:
+        block = type(block)(block.width, block.thickness, block.positions, block.bonds, np.ones(block.n_points, bool))
+    decay = scene.target_decay
+    strength = scene.wall_strength_ratio * decay
+    cutoff = interaction_cutoff(decay)
+    v = disks.lattice_velocity(scene)
+    vt = disks.lattice_tangential_velocity(scene)
+    resting = disk.positions + np.array([0.0, disk.rim_depth])
+    lift = start_lift(resting, block.positions, decay, strength, cutoff,
+                      scene.gap_tolerance * 0.5 * v * v * disk.n_points)
+    with tempfile.TemporaryDirectory(prefix="diskimpact-A-block-") as scratch:
+        work = Path(scratch)
+        datafile = work / "disk_and_block.data"
+        datafile.write_text(target_data_text(disk, lift, block, scene.target_stiffness, float(scene.bond_quartic)))
+        prefix = work / "impact"
+        variables = {"v": repr(float(v)), "vt": repr(float(vt)), "dt": repr(float(scene.dt)), "a": repr(decay),
+                     "V0": repr(strength), "cut": repr(cutoff),
+                     "bonds": "harmonic" if scene.bond_quartic == 0 else "class2",
+                     "datafile": deck_word(datafile), "eps": repr(float(scene.gap_tolerance)),
+                     "every": str(scene.sample_every), "maxsteps": str(scene.max_steps),
+                     "driftmax": repr(float(scene.energy_drift_bound)),
+                     "seriesfile": deck_word(f"{prefix}.series.txt"), "resultfile": deck_word(f"{prefix}.result.txt"),
+                     "finaldata": deck_word(f"{prefix}.final.data")}
+        positions, version = run_deck(DECK, variables, work / "log.lammps", verbose, scene.impact_velocity)
+        values = dict(line.split() for line in Path(f"{prefix}.result.txt").read_text().splitlines() if line.strip())
+        data = np.loadtxt(f"{prefix}.series.txt", comments="#", ndmin=2)
+    result = {key: (int(value) if key in ("steps", "contact_over") else float(value)) for key, value in values.items()}
+    if result["contact_over"] != 1:
+        raise ContactNotOverError(f"model A, v = {scene.impact_velocity} c: contact with the block not over after "
+                                  f"{scene.max_steps} steps")
+    series = {name: data[:, k] for k, name in enumerate(("step", "time", "ycm", "vcm", "ymin", "force",
+                                                          "wall_energy", "drift"))}
+    kinetic = 0.5 * disk.n_points * (v * v + vt * vt)
+    longitudinal = math.sqrt(9.0 / 8.0) * math.sqrt(scene.target_stiffness)   # the triangular block's c_l
+    settings = {"gap": lift, "target_sites": block.n_points, "target_held_sites": int(block.held.sum()),
+                "target_width_d0": block.width, "target_thickness_d0": block.thickness,
+                "interaction": "V0 exp(-a r) between every disk and block site closer than the cutoff, shifted to 0 there",
+                "interaction_strength": strength, "interaction_cutoff": cutoff,
+                "wave_return_time": wave_return_time(block, longitudinal),
+                "contact_over": "v_cm > 0, disk-block energy below gap_tolerance m v^2/2 per disk site",
+                "integrator": "velocity Verlet (LAMMPS fix nve)", "deck": DECK.name,
+                "deck_sha256": hashlib.sha256(DECK.read_bytes()).hexdigest()}
+    units = {"gap": "d0", "target_sites": "sites", "target_held_sites": "sites", "target_width_d0": "d0",
+             "target_thickness_d0": "d0", "interaction_strength": "kappa d0^2", "interaction_cutoff": "d0",
+             "wave_return_time": "sqrt(m / kappa)", "target_energy_after": "initial kinetic energy",
+             "interaction_energy_after": "initial kinetic energy", "waves_returned": "1 if the contact outlasted "
+             "the wave return time"}
+    contact = contact_time(series["time"], series["force"])
+    result["results"] = {"target_energy_after": result.pop("block_energy") / kinetic,
+                         "interaction_energy_after": result.pop("interaction_energy") / kinetic,
+                         # a wave from the contact reflected at a held edge came back before it ended
+                         "waves_returned": int(contact > settings["wave_return_time"])}
+    return result, series, positions, settings, units, version

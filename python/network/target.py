@@ -1,0 +1,104 @@
+"""The deformable target of an oblique impact (issue 22): a block of the spring network under the
+disk, its surface at y = 0, its sides and bottom held.
+
+A triangular block: rows at y = -k sqrt(3)/2 (k = 0 the surface, one bond direction along it, as
+the disk's lowest row), each shifted by d0/2 from the one above, every site with |x| <= W/2, and
+nearest-neighbour bonds at d0; the same density and spacing as the disk, so the same mass per
+area. Its held sites: the outermost column on each side and the bottom row (they do not move;
+their bonds to the rest hold the block). The disk meets every target site through V0 exp(-a r)
+(diskimpact.network.target's interaction, benchmarks/target_surface.py for its decay a).
+"""
+
+from dataclasses import dataclass
+import math
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from ..models import SceneError
+
+ROW = math.sqrt(3.0) / 2.0
+
+
+@dataclass(frozen=True)
+class TargetBlock:
+    """Sites (N, 2) in d0 with the surface row at y = 0 and x centred on 0, bonds (M, 2) at rest
+    length d0, held (N,) bool: the sides' outermost sites and the bottom row."""
+
+    width: float
+    thickness: float
+    positions: np.ndarray
+    bonds: np.ndarray
+    held: np.ndarray
+
+    @property
+    def n_points(self):
+        return len(self.positions)
+
+    def surface(self):
+        """Indices of the surface row (y = 0), left to right."""
+        top = np.flatnonzero(self.positions[:, 1] > -1e-9)
+        return top[np.argsort(self.positions[top, 0])]
+
+
+def build_target(width, thickness):
+    """The triangular block `width` x `thickness` (d0); SceneError for a block under 3 d0 either way."""
+    if not (width >= 3 and thickness >= 3):
+        raise SceneError(f"a target block needs width and thickness >= 3 d0, got {width:g} x {thickness:g}")
+    rows = int(math.floor(thickness / ROW)) + 1
+    half = 0.5 * width
+    sites = []
+    for k in range(rows):
+        shift = 0.5 * (k % 2)
+        first = math.ceil(-half - shift - 1e-9)
+        last = math.floor(half - shift + 1e-9)
+        sites += [(i + shift, -k * ROW) for i in range(first, last + 1)]
+    positions = np.array(sites, dtype=float)
+    pairs = cKDTree(positions).query_pairs(1.0 + 1e-9, output_type="ndarray")
+    bonds = np.sort(pairs, axis=1)
+    bonds = bonds[np.lexsort((bonds[:, 1], bonds[:, 0]))].astype(np.int64)
+    x, y = positions.T
+    held = (y < y.min() + 1e-9) | (x < x.min() + 1.0 - 1e-9) | (x > x.max() - 1.0 + 1e-9)
+    return TargetBlock(float(width), float(thickness), positions, bonds, held)
+
+
+def wave_return_time(block, longitudinal_speed, contact_x=0.0):
+    """The soonest a wave from the contact at (contact_x, 0) comes back there after reflecting at the
+    block's held sides or bottom, at the longitudinal speed (d0 per lattice time): twice the
+    distance to the nearest of them."""
+    x, y = block.positions.T
+    nearest = min(x.max() - contact_x, contact_x - x.min(), -y.min())
+    return 2.0 * nearest / longitudinal_speed
+
+
+def interaction(disk_positions, target_positions, decay, strength, cutoff):
+    """(energy, forces (N, 2) on the disk's sites) of sum V0 (exp(-a r) - exp(-a r_c)) over every
+    disk-target pair closer than the cutoff r_c (shifted to zero there, as LAMMPS' pair_modify
+    shift yes makes it); kappa d0^2 and kappa d0."""
+    tree = cKDTree(target_positions)
+    pairs = cKDTree(disk_positions).query_ball_tree(tree, cutoff)
+    forces = np.zeros_like(disk_positions)
+    energy = 0.0
+    for i, near in enumerate(pairs):
+        if not near:
+            continue
+        d = disk_positions[i] - target_positions[near]
+        r = np.hypot(d[:, 0], d[:, 1])
+        boltzmann = strength * np.exp(-decay * r)
+        energy += float(np.sum(boltzmann - strength * math.exp(-decay * cutoff)))
+        forces[i] = np.sum((decay * boltzmann / r)[:, None] * d, axis=0)
+    return energy, forces
+
+
+def start_lift(disk_positions, target_positions, decay, strength, cutoff, energy):
+    """The height (d0) of the disk's lowest site above the surface where the interaction energy of
+    the disk with the block is `energy` (kappa d0^2; the flat wall's gap_tolerance m v^2/2 per
+    site, summed), by bisection; `disk_positions` with the lowest site at y = 0."""
+    low, high = 0.0, cutoff
+    for _ in range(60):
+        middle = 0.5 * (low + high)
+        if interaction(disk_positions + np.array([0.0, middle]), target_positions, decay, strength, cutoff)[0] > energy:
+            low = middle
+        else:
+            high = middle
+    return high

@@ -1,0 +1,119 @@
+"""The deformable target's block (diskimpact.network.target): its lattice, its held sites, the
+time a wave takes to come back, and the disk-target interaction's energy and forces."""
+
+import math
+
+import numpy as np
+import pytest
+
+from diskimpact.models import SceneError
+from diskimpact.network.lattice import bond_lengths, build_disk
+from diskimpact.network.target import build_target, interaction, start_lift, wave_return_time
+
+
+def test_the_block_is_the_triangular_lattice_at_rest_with_its_sides_and_bottom_held():
+    block = build_target(20, 6)
+    rows = int(6 / (math.sqrt(3) / 2)) + 1
+    assert rows == 7 and block.n_points == 4 * 21 + 3 * 20   # 21 sites in the even rows, 20 in the odd
+    assert np.allclose(bond_lengths(block.positions, block.bonds), 1.0)
+    coordination = np.bincount(block.bonds.ravel(), minlength=block.n_points)
+    inner = (np.abs(block.positions[:, 0]) < 9) & (block.positions[:, 1] < -0.5) & (block.positions[:, 1] > -5)
+    assert np.all(coordination[inner] == 6)
+    assert np.all(block.positions[block.surface(), 1] == 0) and len(block.surface()) == 21
+    held = block.positions[block.held]
+    assert np.all((held[:, 1] == block.positions[:, 1].min()) | (np.abs(held[:, 0]) >= 9.5))
+    assert not block.held[block.surface()[1:-1]].any()
+
+
+def test_a_block_under_three_spacings_is_refused():
+    with pytest.raises(SceneError, match="width and thickness >= 3 d0"):
+        build_target(2, 10)
+
+
+def test_a_wave_returns_after_twice_the_distance_to_the_nearest_held_edge():
+    block = build_target(160, 40)
+    bottom = -block.positions[:, 1].min()
+    assert wave_return_time(block, 1.0) == pytest.approx(2 * min(80.0, bottom))
+    assert wave_return_time(block, 1.0, contact_x=70.0) == pytest.approx(2 * 10.0)
+
+
+def test_the_interaction_is_the_sum_of_shifted_exponentials_and_its_forces_its_gradient():
+    disk = build_disk(4)
+    block = build_target(16, 4)
+    a, v0, cut = 3.0, 1.5, 5.0
+    lifted = disk.positions + np.array([0.0, disk.rim_depth + 1.2])
+    energy, forces = interaction(lifted, block.positions, a, v0, cut)
+    r = np.linalg.norm(lifted[:, None, :] - block.positions[None, :, :], axis=2)
+    exact = np.sum(np.where(r < cut, v0 * (np.exp(-a * r) - math.exp(-a * cut)), 0.0))
+    assert energy == pytest.approx(exact, rel=1e-12)
+    h = 1e-6
+    shifted = lifted.copy()
+    shifted[3, 1] += h
+    assert forces[3, 1] == pytest.approx(-(interaction(shifted, block.positions, a, v0, cut)[0] - energy) / h, rel=1e-4)
+    assert forces[:, 1].sum() > 0   # the block pushes the disk up
+
+
+def test_the_start_lift_puts_the_interaction_at_the_asked_energy():
+    disk = build_disk(4)
+    block = build_target(16, 4)
+    resting = disk.positions + np.array([0.0, disk.rim_depth])
+    lift = start_lift(resting, block.positions, 3.0, 1.5, 6.0, 1e-6)
+    assert 1.0 < lift < 6.0
+    assert interaction(resting + np.array([0.0, lift]), block.positions, 3.0, 1.5, 6.0)[0] == pytest.approx(1e-6, rel=1e-6)
+
+
+# ---- model A on the block (lammps_inputs/impact_target_A.lmp) ---------------------------------
+
+from diskimpact.scene import Scene  # noqa: E402
+
+FAST_BLOCK = dict(model="A", radius=4, dt=6.4e-3)   # R = 4 on a 32 x 8 d0 block: about a second
+
+
+def _on(target, angle, normal=0.1, **fields):
+    scene = Scene(impact_velocity=normal / math.cos(math.radians(angle)), angle=angle, target=target,
+                  **(FAST_BLOCK | fields))
+    return scene, scene.spec.run(scene)
+
+
+def test_an_impact_on_the_block_conserves_energy_and_leaves_some_in_it():
+    _, held = _on("held block", 0.0)
+    _, block = _on("block", 0.0)
+    for run in (held, block):
+        assert run.energy_drift_max < 1e-6 and 0.9 < run.cor < 1.0
+    assert held.results["target_energy_after"] < 1e-20            # every site held: nothing moves
+    assert block.results["target_energy_after"] > 0.01            # 1.8 % of the kinetic energy
+    assert block.cor < held.cor                                    # what the block keeps, the disk loses
+    assert block.settings["target_sites"] == held.settings["target_sites"] == 5 * 33 + 5 * 32   # 10 rows
+
+
+def test_on_the_held_block_the_angle_changes_e_little_and_keeps_the_slip():
+    """The held block is the rigid limit of the same interface: its surface is the summed
+    exponentials' (corrugated by 1e-4 d0 here), so at one normal speed e moves by 1.6e-3 from
+    head-on to 60 degrees and the slip is kept to 1e-3, where the deformable block's e rises."""
+    _, head_on = _on("held block", 0.0)
+    scene, oblique = _on("held block", 60.0)
+    assert abs(oblique.cor - head_on.cor) < 2e-3
+    assert oblique.results["tangential_after"] == pytest.approx(1.0, abs=1e-3)
+    assert oblique.results["tangential_cor"] == pytest.approx(-1.0, abs=1e-3)
+    _, soft_head_on = _on("block", 0.0)
+    _, soft = _on("block", 60.0)
+    assert soft.cor > soft_head_on.cor + 0.01    # the deformable block tilts the contact: here above 1
+
+
+def test_the_record_says_when_a_reflected_wave_came_back_during_the_contact():
+    scene, run = _on("block", 0.0)
+    # the held bottom row lies 9 rows (7.79 d0) below the surface: back in 14.7 at c_l = sqrt(9/8)
+    assert run.settings["wave_return_time"] == pytest.approx(2 * 9 * math.sqrt(3) / 2 / math.sqrt(9 / 8), rel=1e-12)
+    assert run.results["waves_returned"] == int(run.results["contact_time_lattice"] > run.settings["wave_return_time"])
+
+
+@pytest.mark.parametrize("fields, message", [
+    (dict(model="A", target="block", temperature=0.01), "takes T = 0"),
+    (dict(model="A", target="block", target_width=2.0), "wider than the disk"),
+    (dict(model="A", target="block", target_thickness=0.1), r"target_thickness \(model A\) must be in"),
+    (dict(model="A", target="block", target_decay=50.0), r"target_decay \(model A\) must be in"),
+    (dict(model="B", target="block"), "model B has no setting 'target'"),
+])
+def test_an_impossible_target_is_refused(fields, message):
+    with pytest.raises(SceneError, match=message):
+        Scene(impact_velocity=0.1, **({"radius": 4} if fields.get("model") == "A" else {}) | fields)
