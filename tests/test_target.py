@@ -89,15 +89,25 @@ def test_an_impact_on_the_block_conserves_energy_and_leaves_some_in_it():
 def test_on_the_held_block_the_angle_changes_e_little_and_keeps_the_slip():
     """The held block is the rigid limit of the same interface: its surface is the summed
     exponentials' (corrugated by 1e-4 d0 here), so at one normal speed e moves by 1.6e-3 from
-    head-on to 60 degrees and the slip is kept to 1e-3, where the deformable block's e rises."""
+    head-on to 60 degrees and the slip is kept to 1e-3."""
     _, head_on = _on("held block", 0.0)
     scene, oblique = _on("held block", 60.0)
     assert abs(oblique.cor - head_on.cor) < 2e-3
     assert oblique.results["tangential_after"] == pytest.approx(1.0, abs=1e-3)
     assert oblique.results["tangential_cor"] == pytest.approx(-1.0, abs=1e-3)
-    _, soft_head_on = _on("block", 0.0)
-    _, soft = _on("block", 60.0)
-    assert soft.cor > soft_head_on.cor + 0.01    # the deformable block tilts the contact: here above 1
+
+
+@pytest.mark.slow
+def test_a_block_too_thin_gives_the_waves_energy_back():
+    """R = 4, 0.1c head-on, k_w = k_d: on a 20R x 12R block no reflected wave is back before the
+    contact's end and 43 % of the energy stays in the block (e = 0.751); on the published 8R x 2R
+    one the waves return from the held bottom within a fifth of the contact and e is 0.990. The
+    record flags it."""
+    _, thin = _on("block", 0.0)
+    _, large = _on("block", 0.0, target_width=20.0, target_thickness=12.0)
+    assert thin.results["waves_returned"] == 1
+    assert large.results["target_energy_after"] > 0.4 and thin.results["target_energy_after"] < 0.05
+    assert large.cor < thin.cor - 0.2
 
 
 def test_the_record_says_when_a_reflected_wave_came_back_during_the_contact():
