@@ -35,3 +35,17 @@ def oblique_results(scene, cor, tangential_after, spin_rate):
 
 def oblique_units(scene):
     return dict(UNITS) if scene.angle else {}
+
+
+def tilted_plane_cor(angle, head_on_cor, tilt):
+    """The normal COR e(psi) of a smooth contact whose plane is tilted by `tilt` (degrees, rising
+    along +x, the disk's way): in that plane the normal velocity comes back times the head-on COR
+    e0 and the tangential one is kept; projected back onto the wall's normal,
+
+        e = [e0 cos(psi - phi) cos(phi) + sin(psi - phi) sin(phi)] / cos(psi)
+          = e0 + (1 + e0) phi tan(psi) + O(phi^2),
+
+    linear in tan(psi) for a small tilt (Louge and Adams' rise), and above 1 once
+    phi tan(psi) > (1 - e0) / (1 + e0)."""
+    psi, phi = math.radians(angle), math.radians(tilt)
+    return (head_on_cor * math.cos(psi - phi) * math.cos(phi) + math.sin(psi - phi) * math.sin(phi)) / math.cos(psi)

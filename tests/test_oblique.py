@@ -73,3 +73,21 @@ def test_the_command_line_takes_angle_and_refuses_90_with_one_line(tmp_path, cap
     assert len(err) == 1 and "angle must be" in err[0]
     assert list(tmp_path.iterdir()) == []
     assert MIN_VELOCITY > 0
+
+
+def test_the_tilted_plane_cor_is_e0_untilted_and_rises_linearly_in_tan_psi():
+    from diskimpact.oblique import tilted_plane_cor
+
+    assert tilted_plane_cor(60.0, 0.8, 0.0) == pytest.approx(0.8, rel=1e-14)
+    assert tilted_plane_cor(0.0, 0.8, 1.0) == pytest.approx(0.8, abs=1e-3)   # head-on: a second-order change
+    phi = math.radians(0.01)
+    for psi in (20.0, 60.0, 80.0):
+        linear = 0.8 + 1.8 * phi * math.tan(math.radians(psi))
+        assert tilted_plane_cor(psi, 0.8, 0.01) == pytest.approx(linear, abs=1e-7)
+    # above 1 once phi tan(psi) > (1 - e0) / (1 + e0): at e0 = 0.9, phi = 1 degree, from tan(psi) = 3.0
+    assert tilted_plane_cor(math.degrees(math.atan(2.9)), 0.9, 1.0) < 1 < tilted_plane_cor(math.degrees(math.atan(3.1)), 0.9, 1.0)
+    # an energy check: a tilted plane that keeps |v| (e0 = 1) returns |v|
+    psi, phi = math.radians(50.0), math.radians(3.0)
+    e = tilted_plane_cor(50.0, 1.0, 3.0)
+    tangential = math.sin(psi - phi) * math.cos(phi) - math.cos(psi - phi) * math.sin(phi)
+    assert (e * math.cos(psi)) ** 2 + tangential ** 2 == pytest.approx(1.0, rel=1e-12)

@@ -127,3 +127,17 @@ def test_the_record_says_when_a_reflected_wave_came_back_during_the_contact():
 def test_an_impossible_target_is_refused(fields, message):
     with pytest.raises(SceneError, match=message):
         Scene(impact_velocity=0.1, **({"radius": 4} if fields.get("model") == "A" else {}) | fields)
+
+
+def test_the_blocks_surface_tilts_back_under_an_oblique_disk_and_not_under_a_head_on_one():
+    """The surface's slope under the disk's centre at its peak force: 0 by symmetry head-on, rising
+    along the disk's motion at 60 degrees (the contact plane leans back against it); the block
+    pushes along the wall 4 times as hard as the held block, whose push is its surface's
+    corrugation alone (1.4e-3 against 3.6e-4 Y R)."""
+    _, head_on = _on("block", 0.0)
+    _, oblique = _on("block", 60.0)
+    _, held = _on("held block", 60.0)
+    assert abs(head_on.results["surface_tilt_at_peak_force"]) < 1e-6
+    assert oblique.results["surface_tilt_at_peak_force"] > 0.1 and oblique.results["max_surface_tilt"] > 1.0
+    assert held.results["max_surface_tilt"] == 0.0
+    assert oblique.results["max_tangential_force"] > 3 * held.results["max_tangential_force"]

@@ -27,6 +27,47 @@ SMALLEST_PUSH = 1e-4     # kappa d0: the smallest per-site push whose height the
 HELD = "held block"      # the target choice whose every site is held: the same interface, rigid
 
 
+SURFACE_EVERY = 5        # samples between the frames of the block's surface (its tilt)
+
+
+def read_surface(path):
+    """{step: (n, 2) positions of the surface row, left to right} from the deck's dump."""
+    frames, lines = {}, Path(path).read_text().splitlines()
+    k = 0
+    while k < len(lines):
+        if lines[k].startswith("ITEM: TIMESTEP"):
+            step, count = int(lines[k + 1]), int(lines[k + 3])
+            rows = np.array([line.split() for line in lines[k + 9:k + 9 + count]], dtype=float)
+            frames[step] = rows[np.argsort(rows[:, 0]), 1:3]
+            k += 9 + count
+        else:
+            k += 1
+    return frames
+
+
+def surface_tilts(frames, series, radius):
+    """(the largest |tilt| of a surface bond within R/4 of under the disk's centre over the frames,
+    the signed tilt under the centre, between its two nearest bonds', at the frame nearest the peak
+    normal force), degrees. A
+    bond's tilt is atan of its rise over its run: positive where the surface rises along +x, the
+    way an oblique disk moves, so that the contact's normal leans back against it."""
+    steps = series["step"].astype(int)
+    centre = dict(zip(steps, series["xcm"]))
+    peak = int(steps[int(np.argmax(series["force"]))])
+    largest, at_peak, nearest = 0.0, 0.0, None
+    for step, points in frames.items():
+        if step not in centre:
+            continue
+        middle = 0.5 * (points[1:, 0] + points[:-1, 0])
+        angles = np.degrees(np.arctan2(np.diff(points[:, 1]), np.diff(points[:, 0])))
+        under = np.abs(middle - centre[step]) <= radius / 4
+        if under.any():
+            largest = max(largest, float(np.max(np.abs(angles[under]))))
+        if nearest is None or abs(step - peak) < abs(nearest - peak):   # interpolated under the centre
+            nearest, at_peak = step, float(np.interp(centre[step], middle, angles))
+    return largest, at_peak
+
+
 def interaction_cutoff(decay):
     """d0: the height where one site alone pushes with SMALLEST_PUSH, plus TRUNCATION / a (a cutoff
     nearer corrugates the surface by itself, benchmarks/target_surface.py), plus 1 d0."""
@@ -54,7 +95,12 @@ def run_on_block(scene, disk, verbose=False):
         datafile = work / "disk_and_block.data"
         datafile.write_text(target_data_text(disk, lift, block, scene.target_stiffness, float(scene.bond_quartic)))
         prefix = work / "impact"
-        variables = {"v": repr(float(v)), "vt": repr(float(vt)), "dt": repr(float(scene.dt)), "a": repr(decay),
+        surface = block.surface()
+        first = disk.n_points + 1
+        assert np.array_equal(surface, np.arange(len(surface)))   # build_target lists the surface row first
+        variables = {"surface": str(SURFACE_EVERY * scene.sample_every), "surfacefirst": str(first),
+                     "surfacelast": str(first + len(surface) - 1),
+                     "surfacefile": deck_word(f"{prefix}.surface.dump"), "v": repr(float(v)), "vt": repr(float(vt)), "dt": repr(float(scene.dt)), "a": repr(decay),
                      "V0": repr(strength), "cut": repr(cutoff),
                      "bonds": "harmonic" if scene.bond_quartic == 0 else "class2",
                      "datafile": deck_word(datafile), "eps": repr(float(scene.gap_tolerance)),
@@ -65,12 +111,13 @@ def run_on_block(scene, disk, verbose=False):
         positions, version = run_deck(DECK, variables, work / "log.lammps", verbose, scene.impact_velocity)
         values = dict(line.split() for line in Path(f"{prefix}.result.txt").read_text().splitlines() if line.strip())
         data = np.loadtxt(f"{prefix}.series.txt", comments="#", ndmin=2)
+        frames = read_surface(Path(f"{prefix}.surface.dump"))
     result = {key: (int(value) if key in ("steps", "contact_over") else float(value)) for key, value in values.items()}
     if result["contact_over"] != 1:
         raise ContactNotOverError(f"model A, v = {scene.impact_velocity} c: contact with the block not over after "
                                   f"{scene.max_steps} steps")
     series = {name: data[:, k] for k, name in enumerate(("step", "time", "ycm", "vcm", "ymin", "force",
-                                                          "wall_energy", "drift"))}
+                                                          "wall_energy", "drift", "xcm", "tangential_force"))}
     kinetic = 0.5 * disk.n_points * (v * v + vt * vt)
     longitudinal = math.sqrt(9.0 / 8.0) * math.sqrt(scene.target_stiffness)   # the triangular block's c_l
     settings = {"gap": lift, "target_sites": block.n_points, "target_held_sites": int(block.held.sum()),
@@ -84,11 +131,16 @@ def run_on_block(scene, disk, verbose=False):
     units = {"gap": "d0", "target_sites": "sites", "target_held_sites": "sites", "target_width_d0": "d0",
              "target_thickness_d0": "d0", "interaction_strength": "kappa d0^2", "interaction_cutoff": "d0",
              "wave_return_time": "sqrt(m / kappa)", "target_energy_after": "initial kinetic energy",
-             "interaction_energy_after": "initial kinetic energy", "waves_returned": "1 if the contact outlasted "
+             "interaction_energy_after": "initial kinetic energy", "max_tangential_force": "Y R",
+             "max_surface_tilt": "degrees", "surface_tilt_at_peak_force": "degrees", "waves_returned": "1 if the contact outlasted "
              "the wave return time"}
     contact = contact_time(series["time"], series["force"])
+    tilt, tilt_at_peak = surface_tilts(frames, series, radius)
     result["results"] = {"target_energy_after": result.pop("block_energy") / kinetic,
                          "interaction_energy_after": result.pop("interaction_energy") / kinetic,
                          # a wave from the contact reflected at a held edge came back before it ended
-                         "waves_returned": int(contact > settings["wave_return_time"])}
+                         "waves_returned": int(contact > settings["wave_return_time"]),
+                         "max_tangential_force": float(np.max(np.abs(series["tangential_force"])))
+                         / (disks.constants(scene.to_dict()).young * radius),
+                         "max_surface_tilt": tilt, "surface_tilt_at_peak_force": tilt_at_peak}
     return result, series, positions, settings, units, version
