@@ -76,7 +76,7 @@ def _on(target, angle, normal=0.1, **fields):
 
 
 def test_an_impact_on_the_block_conserves_energy_and_leaves_some_in_it():
-    _, held = _on("held block", 0.0)
+    _, held = _on("held_block", 0.0)
     _, block = _on("block", 0.0)
     for run in (held, block):
         assert run.energy_drift_max < 1e-6 and 0.9 < run.cor < 1.0
@@ -90,8 +90,8 @@ def test_on_the_held_block_the_angle_changes_e_little_and_keeps_the_slip():
     """The held block is the rigid limit of the same interface: its surface is the summed
     exponentials' (corrugated by 1e-4 d0 here), so at one normal speed e moves by 1.6e-3 from
     head-on to 60 degrees and the slip is kept to 1e-3."""
-    _, head_on = _on("held block", 0.0)
-    scene, oblique = _on("held block", 60.0)
+    _, head_on = _on("held_block", 0.0)
+    scene, oblique = _on("held_block", 60.0)
     assert abs(oblique.cor - head_on.cor) < 2e-3
     assert oblique.results["tangential_after"] == pytest.approx(1.0, abs=1e-3)
     assert oblique.results["tangential_cor"] == pytest.approx(-1.0, abs=1e-3)
@@ -136,7 +136,7 @@ def test_the_blocks_surface_tilts_back_under_an_oblique_disk_and_not_under_a_hea
     corrugation alone (1.4e-3 against 3.6e-4 Y R)."""
     _, head_on = _on("block", 0.0)
     _, oblique = _on("block", 60.0)
-    _, held = _on("held block", 60.0)
+    _, held = _on("held_block", 60.0)
     assert abs(head_on.results["surface_tilt_at_peak_force"]) < 1e-6
     assert oblique.results["surface_tilt_at_peak_force"] > 0.1 and oblique.results["max_surface_tilt"] > 1.0
     assert held.results["max_surface_tilt"] == 0.0

@@ -24,7 +24,7 @@ from .deck_files import target_data_text
 DECK = paths.deck("impact_target_A.lmp")
 TRUNCATION = 14.0        # the cutoff reaches e^-14 of the push past the contact's heights
 SMALLEST_PUSH = 1e-4     # kappa d0: the smallest per-site push whose height the cutoff must clear
-HELD = "held block"      # the target choice whose every site is held: the same interface, rigid
+HELD = "held_block"      # the target choice whose every site is held: the same interface, rigid
 
 
 SURFACE_EVERY = 5        # samples between the frames of the block's surface (its tilt)

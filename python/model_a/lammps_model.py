@@ -28,7 +28,7 @@ from .deck_files import WALL_TABLE_POINTS, write_disk_data, write_wall_table
 
 DECK = paths.deck("impact_A.lmp")
 WALL_FORMS = ("table", "lepton")
-TARGETS = ("wall", "block", "held block")
+TARGETS = ("wall", "block", "held_block")
 SERIES_COLUMNS = ("step", "time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift")
 
 
@@ -51,7 +51,7 @@ class LatticeModel(SpringNetworkModel):
         Knob("bond_quartic", 0.0, "kappa / d0^2", "k_b of the springs V = kappa x^2/2 + k_b x^4/4 in the stretch "
              "x = r - r0 (Kuninaka and Hayakawa's nonlinear springs; 0: harmonic)", minimum=0.0, maximum=1e6),
         Knob("target", "wall", "", "wall: the rigid flat wall; block: a triangular block of the network, its sides "
-             "and bottom held (lammps_inputs/impact_target_A.lmp); held block: the same block with every site held "
+             "and bottom held (lammps_inputs/impact_target_A.lmp); held_block: the same block with every site held "
              "(the same interface, rigid)", str, choices=TARGETS),
         Knob("target_width", 8.0, "R", "target block: its width", minimum=2.0, maximum=50.0),
         Knob("target_thickness", 2.0, "R", "target block: its thickness", minimum=0.25, maximum=20.0),
