@@ -25,6 +25,12 @@ profiles:
         - {model: A, radius: 6, lattice: random, network_seed: [1, 2]}
         - {model: L, radius: 6, lattice: random, network_seed: [1, 2], dt: 3.2e-3}
         - {model: B, modes: 437, poisson_ratio: 0.2886}   # the continuum with the network's sigma (network.disks.RANDOM)
+    oblique:                       # figure 12, beyond the paper (`snakemake -j2 extended`): oblique impacts on a block
+      velocity: 0.1                # |v|, c; each oblique impact also runs head-on at |v| cos(psi)
+      tan_angles: [0, 1, 3]
+      models:
+        - {model: A, radius: 4, dt: 6.4e-3, target: block, target_width: 20, target_thickness: 12}
+        - {model: A, radius: 4, dt: 6.4e-3, target: held_block, target_width: 20, target_thickness: 12}
     smooth_static:                 # figure 11, beyond the paper (`snakemake -j2 extended`): the static law on smooth rims
       loads: [1.0e-4, 1.0e-2, 4]
       models:
@@ -85,6 +91,12 @@ profiles:
         - {model: A, radius: 20, lattice: random, network_seed: [1, 2, 3, 4, 5]}
         - {model: L, radius: 20, lattice: random, network_seed: [1, 2, 3, 4, 5], dt: 3.2e-3}
         - {model: B, modes: 1189, poisson_ratio: 0.2886}   # the network's sigma (its box holds 1125 modes); the paper's step
+    oblique:                       # figure 12, beyond the paper (`snakemake -j2 extended`): oblique impacts on a block
+      velocity: 0.1                # |v|, c (Kuninaka and Hayakawa's); each also runs head-on at |v| cos(psi)
+      tan_angles: [0, 0.5, 1, 2, 3, 5, 10]
+      models:                      # a block with no wave back under the disk before the contact ends (docs/models.md)
+        - {model: A, radius: 4, dt: 6.4e-3, target: block, target_width: 20, target_thickness: 12, target_stiffness: [0.5, 2.0]}
+        - {model: A, radius: 4, dt: 6.4e-3, target: held_block, target_width: 20, target_thickness: 12}
     smooth_static:                 # figure 11, beyond the paper (`snakemake -j2 extended`): the static law on smooth rims
       loads: [1.0e-4, 1.0e-2, 9]   # figure 2's
       models:

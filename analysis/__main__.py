@@ -16,6 +16,7 @@
     figure10 RANDOM.csv COR.csv OUT.png --summary OUT.json   the random network disk (beyond the paper)
     smooth-static OUT.csv OUT.json STATIC.csv...   static laws on smooth rims in one table (beyond the paper)
     figure11 SMOOTH.csv FACETED.csv OUT.png  the static law on smooth rims (beyond the paper)
+    figure12 OBLIQUE.csv OUT.png --summary OUT.json   oblique impacts (beyond the paper)
     calibration TABLE.csv OUTDIR            figures 8 and 9 (PNG and PDF), stability.csv, speedup.csv,
                                             paired.csv
     trajectory RECORD.json OUT.csv OUT.json per frame of its dump: triangle strains, kinetic energy
@@ -118,6 +119,14 @@ def _smooth_static(args):
     columns = list(dict.fromkeys(name for row in rows for name in row))   # a random disk's and a circular rim's own
     write_csv(args.out, rows, columns)
     _write_json(args.summary, smooth_static.smooth_static_summary(rows))
+
+
+def _figure12(args):
+    from . import oblique_impacts
+
+    rows = read_csv(args.table, IMPACTS)
+    _write_json(args.summary, oblique_impacts.oblique_summary(rows))
+    oblique_impacts.figure_oblique(rows, args.out)
 
 
 def _figure11(args):
@@ -307,7 +316,8 @@ def build_parser():
                                ("figure6", _figure6, ["record"]),
                                ("figure7", _figure7, ["table"]),
                                ("figure10", _figure10, ["random", "triangular"]),
-                               ("figure11", _figure11, ["smooth", "faceted"])):
+                               ("figure11", _figure11, ["smooth", "faceted"]),
+                               ("figure12", _figure12, ["table"])):
         p = commands.add_parser(name)
         for item in inputs:
             p.add_argument(item, type=Path)
@@ -316,14 +326,14 @@ def build_parser():
             p.add_argument("--static", type=Path, help="the static contact law's table (static-contact)")
         if name == "figure7":
             p.add_argument("--summary", type=Path, help="summary.json: its decomposition A - B = (A - L) + (L - B) against v")
-        if name == "figure10":
+        if name in ("figure10", "figure12"):
             p.add_argument("--summary", type=Path, required=True, help="where its numbers go (JSON)")
         p.set_defaults(func=func)
     return parser
 
 
 # The arguments a command writes (all others it reads); a figure also writes OUT with .pdf.
-OUTPUT_ARGUMENTS = {"critical": ("out", "summary"), "static-contact": ("out", "summary"), "figure10": ("out", "summary"), "smooth-static": ("out", "summary"),
+OUTPUT_ARGUMENTS = {"critical": ("out", "summary"), "static-contact": ("out", "summary"), "figure10": ("out", "summary"), "figure12": ("out", "summary"), "smooth-static": ("out", "summary"),
                     "trajectory": ("out", "summary"), "calibration": ("outdir",)}
 
 

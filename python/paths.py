@@ -22,7 +22,7 @@ FIGURES = {1: "fig1_cor_vs_velocity", 2: "fig2_force_vs_compression", 3: "fig3_c
            4: "fig4_cor_vs_scaled_velocity", 5: "fig5_critical_velocity", 6: "fig6_deformed_disk",
            7: "fig7_a_vs_b"}
 # Figures beyond the paper (the workflow's `extended` target), numbered after the paper's and the calibration's.
-EXTENDED_FIGURES = {10: "fig10_random_network", 11: "fig11_smooth_static"}
+EXTENDED_FIGURES = {10: "fig10_random_network", 11: "fig11_smooth_static", 12: "fig12_oblique"}
 FIGURE_FORMATS = ("png", "pdf")
 # What `snakemake calibrate` draws and tabulates beside the calibration table.
 CALIBRATION_OUTPUTS = ("fig8_pareto.png", "fig8_pareto.pdf", "fig9_stability.png", "fig9_stability.pdf",

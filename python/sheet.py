@@ -10,6 +10,7 @@ Every row's scene is built (and so checked against the model registry) when the 
 from dataclasses import dataclass, field
 import itertools
 import json
+import math
 from pathlib import Path
 import shlex
 
@@ -20,7 +21,7 @@ from .scene import Scene, SceneError
 
 # Scene fields a config entry may set beside the model's knobs; the config's `velocity` is the
 # scene's impact_velocity (the one place the two names meet).
-CONFIG_FIELDS = ("velocity", "temperature", "seed", "dt", "wall_decay")
+CONFIG_FIELDS = ("velocity", "angle", "temperature", "seed", "dt", "wall_decay")
 SCENE_NAMES = {"velocity": "impact_velocity"}
 
 
@@ -206,7 +207,7 @@ def _impact(sheet, study, fields, tags, tolerance=None):
 
 
 # Studies beyond the paper: optional in a profile, built by the workflow's `extended` target only.
-EXTENDED_STUDIES = ("random_network",)
+EXTENDED_STUDIES = ("random_network", "oblique")
 
 
 def build_sheet(profile, calibration=None):
@@ -228,7 +229,29 @@ def build_sheet(profile, calibration=None):
     _temperature_sweep(sheet, profile["temperature_sweep"])
     _a_vs_b(sheet, profile["a_vs_b"])
     _trajectories(sheet, profile.get("trajectories"))
+    _oblique(sheet, profile.get("oblique"))
     return sheet
+
+
+def _oblique(sheet, study):
+    """Beyond the paper (figure 12): every entry at each tan(psi) of the study with the speed |v|
+    (tags role oblique and tan_angle), and beside each oblique one the head-on impact at its normal
+    speed |v| cos(psi) (role reference): the COR falls with the normal speed, so the excess over
+    that head-on COR is what an oblique impact adds."""
+    if study is None:
+        return
+    speed = study["velocity"]
+    for entry in study["models"]:
+        _sweep_keys_only("oblique", entry)
+        for fields in expand(entry):
+            for tangent in study["tan_angles"]:
+                angle = math.degrees(math.atan(tangent))
+                tolerance = _tolerance(study, entry)
+                _impact(sheet, "oblique", fields | {"velocity": speed, "angle": angle},
+                        {"role": "oblique", "tan_angle": tangent}, tolerance)
+                if tangent > 0:
+                    _impact(sheet, "oblique", fields | {"velocity": speed * math.cos(math.radians(angle))},
+                            {"role": "reference", "tan_angle": tangent}, tolerance)
 
 
 def _trajectories(sheet, study):

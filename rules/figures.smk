@@ -122,7 +122,21 @@ rule figure11:
         "{ANALYSIS} figure11 {input.smooth:q} {input.faceted:q} {output.png:q} 2> {log:q}"
 
 
+rule figure12:
+    input:
+        rules.oblique_table.output,
+    output:
+        png=report(paths.figure_files(OUT, 12)[0], caption="../report/fig12.rst", category="Beyond the paper"),
+        pdf=paths.figure_files(OUT, 12)[1],
+        summary=f"{OUT}/tables/oblique_summary.json",
+    log:
+        f"{OUT}/logs/figures/figure12.log",
+    shell:
+        "{ANALYSIS} figure12 {input:q} {output.png:q} --summary {output.summary:q} 2> {log:q}"
+
+
 rule extended:
     input:
         (paths.figure_files(OUT, 10) + [f"{OUT}/tables/random_network_summary.json"]) if "random_network" in PROFILE else [],
         (paths.figure_files(OUT, 11) + [f"{OUT}/tables/smooth_static_summary.json"]) if SMOOTH else [],
+        (paths.figure_files(OUT, 12) + [f"{OUT}/tables/oblique_summary.json"]) if "oblique" in PROFILE else [],

@@ -23,6 +23,17 @@ rule random_network_table:
         "{ANALYSIS} table {output:q} {input:q} 2> {log:q}"
 
 
+rule oblique_table:
+    input:
+        study_records("oblique"),
+    output:
+        f"{OUT}/tables/oblique.csv",
+    log:
+        f"{OUT}/logs/tables/oblique_table.log",
+    shell:
+        "{ANALYSIS} table {output:q} {input:q} 2> {log:q}"
+
+
 rule contact_time_table:
     input:
         study_records("contact_time"),

@@ -215,6 +215,23 @@ $defs:
             allOf:
               - {$ref: "#/$defs/entry"}
               - {required: [model, temperature, velocity, seed]}
+      oblique:
+        description: >
+          beyond the paper (`snakemake -j2 extended`): figure 12, the normal COR, beta and the spin
+          against tan(psi) at the speed |v| = velocity, each oblique impact beside the head-on one at
+          its normal speed |v| cos(psi)
+        type: object
+        required: [velocity, tan_angles, models]
+        additionalProperties: false
+        properties:
+          velocity: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          tan_angles:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, minimum: 0, maximum: 1000}
+          models: {$ref: "#/$defs/entries"}
+          tolerance: {$ref: "#/$defs/tolerance"}
       smooth_static:
         description: >
           beyond the paper (`snakemake -j2 extended`): figure 11, the static contact law of disks with

@@ -91,3 +91,32 @@ def test_the_tilted_plane_cor_is_e0_untilted_and_rises_linearly_in_tan_psi():
     e = tilted_plane_cor(50.0, 1.0, 3.0)
     tangential = math.sin(psi - phi) * math.cos(phi) - math.cos(psi - phi) * math.sin(phi)
     assert (e * math.cos(psi)) ** 2 + tangential ** 2 == pytest.approx(1.0, rel=1e-12)
+
+
+def test_the_oblique_study_pairs_each_angle_with_the_head_on_impact_at_its_normal_speed():
+    from diskimpact.sheet import build_sheet
+    import yaml
+    from pathlib import Path
+
+    profile = yaml.safe_load((Path(__file__).parents[1] / "config.yaml").read_text())["profiles"]["quick"]
+    rows = build_sheet(profile).select("oblique")
+    oblique = [r for r in rows if r.tags["role"] == "oblique"]
+    reference = [r for r in rows if r.tags["role"] == "reference"]
+    assert len(oblique) == 2 * len(profile["oblique"]["tan_angles"]) and len(reference) == len(oblique) - 2
+    for row in reference:
+        twin = next(r for r in oblique if r.tags["tan_angle"] == row.tags["tan_angle"]
+                    and r.fields["target"] == row.fields["target"])
+        assert row.scene().impact_velocity == pytest.approx(twin.scene().normal_velocity, rel=1e-15)
+        assert row.scene().angle == 0 and math.tan(math.radians(twin.scene().angle)) == pytest.approx(row.tags["tan_angle"])
+
+
+def test_the_summary_reads_e_above_one_only_past_the_runs_own_error():
+    from analysis_rows import oblique_rows
+    from diskimpact.analysis.oblique_impacts import first_above_one, oblique_summary
+
+    summary = oblique_summary(oblique_rows([0.0, 1.0, 2.0], [0.90, 0.99, 1.01], [0.90, 0.95, 0.97]))
+    (curve,) = summary["curves"].values()
+    assert [p["excess"] for p in curve["points"]] == pytest.approx([0.0, 0.04, 0.04])
+    assert curve["first_above_one"] == pytest.approx(1.0 + (1.0001 - 0.99) / 0.02)
+    assert curve["peak"] == {"tan_angle": 2.0, "cor": 1.01}
+    assert first_above_one([{"tan_angle": 0.0, "cor": 0.99}, {"tan_angle": 3.0, "cor": 1.0 + 4.5e-9}]) is None
