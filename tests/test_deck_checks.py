@@ -106,14 +106,18 @@ def test_a_random_networks_data_file_gives_each_spring_its_rest_length(tmp_path)
     from diskimpact.lammps_data import read_lammps_data
 
     assert np.array_equal(read_lammps_data(tmp_path / "random.data").bonds, disk.bonds)
-    commands = (f"units lj\ndimension 2\natom_style bond\nboundary f f p\nbond_style harmonic\n"
-                f"read_data {tmp_path / 'random.data'}\ncomm_modify cutoff 3.0\nthermo_style custom step pe ebond\n"
-                "variable e equal ebond\nrun 0\nprint \"EBOND $(v_e:%.6e)\"\n")
-    (tmp_path / "in.check").write_text(commands)
-    run = subprocess.run([str(LMP), "-in", str(tmp_path / "in.check"), "-log", "none"], capture_output=True, text=True)
+    assert abs(_bond_energy(tmp_path / "random.data", "harmonic", tmp_path)) < 1e-20
+
+
+def _bond_energy(datafile, style, folder):
+    """LAMMPS' total bond energy (kappa d0^2, not per atom) of `datafile` with bond_style `style`."""
+    commands = (f"units lj\ndimension 2\natom_style bond\nboundary f f p\nbond_style {style}\n"
+                f"read_data {datafile}\ncomm_modify cutoff 3.0\nthermo_modify norm no\n"
+                "variable e equal ebond\nrun 0\nprint \"EBOND $(v_e:%.17g)\"\n")
+    (folder / "in.check").write_text(commands)
+    run = subprocess.run([str(LMP), "-in", str(folder / "in.check"), "-log", "none"], capture_output=True, text=True)
     assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
-    energy = float(re.search(r"EBOND (\S+)", run.stdout).group(1))
-    assert abs(energy) < 1e-20
+    return float(re.search(r"EBOND (\S+)", run.stdout).group(1))
 
 
 @pytest.mark.parametrize("lattice", ["triangular", "random"])
@@ -137,11 +141,5 @@ def test_quartic_springs_in_lammps_are_the_exact_form(lattice, tmp_path):
     x = bond_lengths(strained, disk.bonds) - rest
     exact = float(np.sum(0.5 * x**2 + 0.25 * quartic * x**4))
     assert 0.1 < float(np.sum(0.25 * quartic * x**4)) / exact   # the quartic term matters
-    commands = (f"units lj\ndimension 2\natom_style bond\nboundary f f p\nbond_style class2\n"
-                f"read_data {tmp_path / 'disk.data'}\ncomm_modify cutoff 3.0\nthermo_modify norm no\n"
-                "variable e equal ebond\nrun 0\nprint \"EBOND $(v_e:%.17g)\"\n")
-    (tmp_path / "in.check").write_text(commands)
-    run = subprocess.run([str(LMP), "-in", str(tmp_path / "in.check"), "-log", "none"], capture_output=True, text=True)
-    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
-    assert float(re.search(r"EBOND (\S+)", run.stdout).group(1)) == pytest.approx(exact, rel=1e-12)
+    assert _bond_energy(tmp_path / "disk.data", "class2", tmp_path) == pytest.approx(exact, rel=1e-12)
     assert disk_springs(disk, 0.0)[2] == "harmonic"
