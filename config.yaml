@@ -93,8 +93,8 @@ profiles:
         - {model: B, modes: 1189, poisson_ratio: 0.2886}   # the network's sigma (its box holds 1125 modes); the paper's step
     oblique:                       # figure 12, beyond the paper (`snakemake -j2 extended`): oblique impacts on a block
       velocity: 0.1                # |v|, c (Kuninaka and Hayakawa's); each also runs head-on at |v| cos(psi)
-      tan_angles: [0, 0.5, 1, 2, 3, 5, 10]
-      models:                      # a block with no wave back under the disk before the contact ends (docs/models.md)
+      tan_angles: [0, 0.5, 1, 2, 3]   # tan 5 and 10 start 35 and 77 d0 upstream: a block of 45R (docs/models.md)
+      models:                      # a block with no wave back under the disk before the contact ends at 0.1c (docs/models.md)
         - {model: A, radius: 4, dt: 6.4e-3, target: block, target_width: 20, target_thickness: 12, target_stiffness: [0.5, 2.0]}
         - {model: A, radius: 4, dt: 6.4e-3, target: held_block, target_width: 20, target_thickness: 12}
     smooth_static:                 # figure 11, beyond the paper (`snakemake -j2 extended`): the static law on smooth rims

@@ -141,3 +141,14 @@ def test_the_blocks_surface_tilts_back_under_an_oblique_disk_and_not_under_a_hea
     assert oblique.results["surface_tilt_at_peak_force"] > 0.1 and oblique.results["max_surface_tilt"] > 1.0
     assert held.results["max_surface_tilt"] == 0.0
     assert oblique.results["max_tangential_force"] > 3 * held.results["max_tangential_force"]
+
+
+def test_an_oblique_disk_lands_over_the_blocks_middle_or_is_refused_before_it_runs():
+    """It starts upstream by v_t lift / v_n; at tan(psi) = 10 on the 8R-wide block that start lies
+    past the block's edge, which is refused (exit 2 on the command line) before anything runs."""
+    from diskimpact.cli import main
+
+    scene, run = _on("block", 60.0)
+    assert 0.9 < run.cor < 1.1 and run.results["tangential_after"] == pytest.approx(1.0, abs=0.02)
+    with pytest.raises(SceneError, match="past the block's edge"):
+        _on("block", math.degrees(math.atan(10.0)), normal=0.05)

@@ -16,6 +16,7 @@ import numpy as np
 from .. import paths
 from ..contact import contact_time
 from ..errors import ContactNotOverError
+from ..models import SceneError
 from ..network import disks
 from ..network.target import build_target, start_lift, wave_return_time
 from .deck import deck_word, run_deck
@@ -90,15 +91,24 @@ def run_on_block(scene, disk, verbose=False):
     resting = disk.positions + np.array([0.0, disk.rim_depth])
     lift = start_lift(resting, block.positions, decay, strength, cutoff,
                       scene.gap_tolerance * 0.5 * v * v * disk.n_points)
+    # an oblique disk starts upstream, so that it comes down over the block's middle: it reaches the
+    # surface after lift / v_n, having slid vt times that
+    upstream = -vt * lift / v
     with tempfile.TemporaryDirectory(prefix="diskimpact-A-block-") as scratch:
         work = Path(scratch)
         datafile = work / "disk_and_block.data"
-        datafile.write_text(target_data_text(disk, lift, block, scene.target_stiffness, float(scene.bond_quartic)))
+        datafile.write_text(target_data_text(disk, lift, block, scene.target_stiffness, float(scene.bond_quartic),
+                                             upstream))
         prefix = work / "impact"
         surface = block.surface()
         first = disk.n_points + 1
         assert np.array_equal(surface, np.arange(len(surface)))   # build_target lists the surface row first
-        variables = {"surface": str(SURFACE_EVERY * scene.sample_every), "surfacefirst": str(first),
+        edge = 0.5 * block.width - radius   # beyond it the disk hangs over the held columns
+        if abs(upstream) >= edge:
+            raise SceneError(f"model A on the block: at tan(angle) = {math.tan(math.radians(scene.angle)):.3g} the disk "
+                             f"starts {abs(upstream):.3g} d0 upstream, past the block's edge {edge:.3g} d0 away: "
+                             "a wider block (target_width)")
+        variables = {"edge": repr(edge), "surface": str(SURFACE_EVERY * scene.sample_every), "surfacefirst": str(first),
                      "surfacelast": str(first + len(surface) - 1),
                      "surfacefile": deck_word(f"{prefix}.surface.dump"), "v": repr(float(v)), "vt": repr(float(vt)), "dt": repr(float(scene.dt)), "a": repr(decay),
                      "V0": repr(strength), "cut": repr(cutoff),

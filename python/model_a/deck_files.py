@@ -60,16 +60,16 @@ def _digest(array):
     return [hashlib.sha256(array.tobytes()).hexdigest(), array.shape, array.dtype.str]
 
 
-def target_data_text(disk, lift, block, stiffness_ratio, quartic=0.0):
+def target_data_text(disk, lift, block, stiffness_ratio, quartic=0.0, upstream=0.0):
     """The data file of impact_target_A.lmp: the disk (atom type 1, molecule 1) with its lowest site
-    `lift` d0 above the block's surface (y = 0) and the block (type 2, and type 3 for its held
+    `lift` d0 above the block's surface (y = 0), its centre at x = `upstream`, and the block (type 2, and type 3 for its held
     sites; molecule 2); the disk's bond types (disk_springs) and one more for the block, its
     spring constant k_w = stiffness_ratio kappa at rest length d0."""
     disk_types, coefficients, style = disk_springs(disk, quartic)
     k_block = stiffness_ratio * units.LAMMPS_BOND_K
     block_coefficients = (k_block, 1.0) if style == "harmonic" else (1.0, k_block, 0.0, stiffness_ratio * quartic / 4.0)
     block_type = len(coefficients) + 1
-    points = disk.positions + np.array([0.0, disk.rim_depth + lift])
+    points = disk.positions + np.array([upstream, disk.rim_depth + lift])
     everything = np.vstack((points, block.positions))
     low, high = everything.min(axis=0), everything.max(axis=0)
     lines = [f"LAMMPS data file: diskimpact model A disk, R = {disk.radius} d0, on a block "
