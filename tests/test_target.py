@@ -152,3 +152,24 @@ def test_an_oblique_disk_lands_over_the_blocks_middle_or_is_refused_before_it_ru
     assert 0.9 < run.cor < 1.1 and run.results["tangential_after"] == pytest.approx(1.0, abs=0.02)
     with pytest.raises(SceneError, match="past the block's edge"):
         _on("block", math.degrees(math.atan(10.0)), normal=0.05)
+
+
+def test_a_random_block_is_seeded_smooth_edged_and_starts_stress_free():
+    from diskimpact.network.random_network import smallest_angles
+    from diskimpact.network.target import build_random_target
+
+    block = build_random_target(32, 8, 1)
+    again = build_random_target(32, 8, 1)
+    assert np.array_equal(block.positions, again.positions) and np.array_equal(block.bonds, again.bonds)
+    assert not np.array_equal(build_random_target(32, 8, 2).positions[-10:], block.positions[-10:])   # its interior
+    assert np.allclose(bond_lengths(block.positions, block.bonds), block.rest_lengths)
+    assert block.rest_lengths.max() < 2.0 and smallest_angles(block.positions, block.bonds).min() > 20
+    surface = block.positions[block.surface()]
+    assert np.allclose(np.diff(surface[:, 0]), 1.0) and np.all(surface[:, 1] == 0)   # a row 1 d0 apart
+    assert 0.95 < block.n_points / build_target(32, 8).n_points < 1.05               # the same mass
+
+
+def test_a_disk_on_a_random_block_conserves_energy():
+    scene, run = _on("block", 0.0, target_lattice="random", target_seed=3, target_width=8.0, target_thickness=2.0)
+    assert run.energy_drift_max < 1e-6 and 0.8 < run.cor < 1.0
+    assert run.settings["target_sites"] != _on("block", 0.0)[1].settings["target_sites"]

@@ -18,7 +18,7 @@ from ..contact import contact_time
 from ..errors import ContactNotOverError
 from ..models import SceneError
 from ..network import disks
-from ..network.target import build_target, start_lift, wave_return_time
+from ..network.target import build_random_target, build_target, start_lift, wave_return_time
 from .deck import deck_word, run_deck
 from .deck_files import target_data_text
 
@@ -80,9 +80,13 @@ def run_on_block(scene, disk, verbose=False):
     """(result dict, series dict, final disk positions, settings, units, LAMMPS version) of one
     impact of `scene` on its target block."""
     radius = disk.radius
-    block = build_target(scene.target_width * radius, scene.target_thickness * radius)
+    if scene.target_lattice == "random":
+        block = build_random_target(scene.target_width * radius, scene.target_thickness * radius, scene.target_seed)
+    else:
+        block = build_target(scene.target_width * radius, scene.target_thickness * radius)
     if scene.target == HELD:
-        block = type(block)(block.width, block.thickness, block.positions, block.bonds, np.ones(block.n_points, bool))
+        block = type(block)(block.width, block.thickness, block.positions, block.bonds, np.ones(block.n_points, bool),
+                            block.rest_lengths)
     decay = scene.target_decay
     strength = scene.wall_strength_ratio * decay
     cutoff = interaction_cutoff(decay)
@@ -129,7 +133,8 @@ def run_on_block(scene, disk, verbose=False):
     series = {name: data[:, k] for k, name in enumerate(("step", "time", "ycm", "vcm", "ymin", "force",
                                                           "wall_energy", "drift", "xcm", "tangential_force"))}
     kinetic = 0.5 * disk.n_points * (v * v + vt * vt)
-    longitudinal = math.sqrt(9.0 / 8.0) * math.sqrt(scene.target_stiffness)   # the triangular block's c_l
+    # the block's c_l: sqrt(9/8) for the triangular lattice, the random network's measured 1.035
+    longitudinal = (1.0348 if scene.target_lattice == "random" else math.sqrt(9.0 / 8.0)) * math.sqrt(scene.target_stiffness)
     settings = {"gap": lift, "target_sites": block.n_points, "target_held_sites": int(block.held.sum()),
                 "target_width_d0": block.width, "target_thickness_d0": block.thickness,
                 "interaction": "V0 exp(-a r) between every disk and block site closer than the cutoff, shifted to 0 there",

@@ -63,24 +63,30 @@ def _digest(array):
 def target_data_text(disk, lift, block, stiffness_ratio, quartic=0.0, upstream=0.0):
     """The data file of impact_target_A.lmp: the disk (atom type 1, molecule 1) with its lowest site
     `lift` d0 above the block's surface (y = 0), its centre at x = `upstream`, and the block (type 2, and type 3 for its held
-    sites; molecule 2); the disk's bond types (disk_springs) and one more for the block, its
-    spring constant k_w = stiffness_ratio kappa at rest length d0."""
+    sites; molecule 2); the disk's bond types (disk_springs) and the block's after them, its
+    spring constant k_w = stiffness_ratio kappa, one type per rest length (d0 for the triangular block)."""
     disk_types, coefficients, style = disk_springs(disk, quartic)
     k_block = stiffness_ratio * units.LAMMPS_BOND_K
-    block_coefficients = (k_block, 1.0) if style == "harmonic" else (1.0, k_block, 0.0, stiffness_ratio * quartic / 4.0)
-    block_type = len(coefficients) + 1
+    if block.rest_lengths is None:
+        block_types, block_lengths = np.zeros(len(block.bonds), dtype=np.int64), [1.0]
+    else:
+        unique, block_types = np.unique(np.asarray(block.rest_lengths, dtype=float), return_inverse=True)
+        block_lengths = [float(r0) for r0 in unique]
+    block_coefficients = [(k_block, r0) if style == "harmonic" else (r0, k_block, 0.0, stiffness_ratio * quartic / 4.0)
+                          for r0 in block_lengths]
+    block_type = len(coefficients) + 1 + np.asarray(block_types, dtype=np.int64)
     points = disk.positions + np.array([upstream, disk.rim_depth + lift])
     everything = np.vstack((points, block.positions))
     low, high = everything.min(axis=0), everything.max(axis=0)
     lines = [f"LAMMPS data file: diskimpact model A disk, R = {disk.radius} d0, on a block "
              f"{block.width:g} x {block.thickness:g} d0, k_w/k_d = {stiffness_ratio:g}", "",
              f"{len(everything)} atoms", f"{len(disk.bonds) + len(block.bonds)} bonds", "3 atom types",
-             f"{block_type} bond types", "",
+             f"{len(coefficients) + len(block_coefficients)} bond types", "",
              f"{low[0] - 1.0:.6f} {high[0] + 1.0:.6f} xlo xhi", f"{low[1] - 1.0:.6f} {high[1] + 10.0:.6f} ylo yhi",
              "-0.5 0.5 zlo zhi", "", "Masses", "", "1 1.0", "2 1.0", "3 1.0", "",
              f"Bond Coeffs # {style}", ""]
     lines += [f"{n} " + " ".join(repr(float(c)) for c in values)
-              for n, values in enumerate(list(coefficients) + [block_coefficients], 1)]
+              for n, values in enumerate(list(coefficients) + block_coefficients, 1)]
     lines += ["", "Atoms # bond", ""]
     lines += [f"{n} 1 1 {x:.15g} {y:.15g} 0.0" for n, (x, y) in enumerate(points.tolist(), 1)]
     first = disk.n_points + 1
@@ -88,7 +94,7 @@ def target_data_text(disk, lift, block, stiffness_ratio, quartic=0.0, upstream=0
               for k, ((x, y), held) in enumerate(zip(block.positions.tolist(), block.held.tolist()))]
     lines += ["", "Bonds", ""]
     bonds = [(int(t), int(i) + 1, int(j) + 1) for t, (i, j) in zip(disk_types, disk.bonds)]
-    bonds += [(block_type, int(i) + first, int(j) + first) for i, j in block.bonds]
+    bonds += [(int(t), int(i) + first, int(j) + first) for t, (i, j) in zip(block_type, block.bonds)]
     lines += [f"{n} {t} {i} {j}" for n, (t, i, j) in enumerate(bonds, 1)]
     return "\n".join(lines) + "\n"
 

@@ -53,6 +53,9 @@ class LatticeModel(SpringNetworkModel):
         Knob("target", "wall", "", "wall: the rigid flat wall; block: a triangular block of the network, its sides "
              "and bottom held (lammps_inputs/impact_target_A.lmp); held_block: the same block with every site held "
              "(the same interface, rigid)", str, choices=TARGETS),
+        Knob("target_lattice", "triangular", "", "target block: triangular, or random (the random network's rule, "
+             "its own seed target_seed)", str, choices=("triangular", "random")),
+        Knob("target_seed", 1, "1", "target block, random: the seed of its points", int, minimum=1, maximum=2**31 - 1),
         Knob("target_width", 8.0, "R", "target block: its width", minimum=2.0, maximum=50.0),
         Knob("target_thickness", 2.0, "R", "target block: its thickness", minimum=0.25, maximum=20.0),
         Knob("target_stiffness", 1.0, "kappa", "target block: its spring constant over the disk's, k_w/k_d",

@@ -72,16 +72,25 @@ def poisson_disk_in_circle(radius, fixed, spacing, rng, candidates=CANDIDATES):
     """Bridson's algorithm inside the circle |r| <= radius - spacing / 2 around the points
     `fixed` (K, 2) already placed: new points, each at least `spacing` from every other point,
     until no candidate fits (saturated). (N, 2) in d0; deterministic for a seeded rng."""
+    limit = radius - 0.5 * spacing
+    return poisson_disk_around(fixed, spacing, rng, (-radius, -radius), 2.0 * radius,
+                               lambda trial: trial[np.hypot(trial[:, 0], trial[:, 1]) <= limit], candidates)
+
+
+def poisson_disk_around(fixed, spacing, rng, origin, extent, inside, candidates=CANDIDATES):
+    """Bridson's algorithm in the square of side `extent` from `origin` (its lower left corner),
+    keeping the candidates inside(trial) keeps, around the points `fixed` already placed: the new
+    points (N, 2), each at least `spacing` from every other."""
     cell = spacing / math.sqrt(2.0)   # at most one point per cell
-    cells = int(math.ceil(2.0 * radius / cell)) + 5
+    cells = int(math.ceil(extent / cell)) + 5
     grid = -np.ones((cells, cells), dtype=np.int64)
-    points = np.zeros((len(fixed) + int(4.0 * radius**2 / cell**2) + 1, 2))
+    points = np.zeros((len(fixed) + int(extent**2 / cell**2) + 1, 2))
     count = 0
     di, dj = neighbour_offsets()
-    limit = radius - 0.5 * spacing
 
     def cells_of(p):
-        return ((p[..., 0] + radius) / cell).astype(np.int64) + 2, ((p[..., 1] + radius) / cell).astype(np.int64) + 2
+        return (((p[..., 0] - origin[0]) / cell).astype(np.int64) + 2,
+                ((p[..., 1] - origin[1]) / cell).astype(np.int64) + 2)
 
     def place(p):
         nonlocal count
@@ -98,8 +107,7 @@ def poisson_disk_in_circle(radius, fixed, spacing, rng, candidates=CANDIDATES):
 
     for p in np.asarray(fixed, dtype=float):
         place(p)
-    grow_saturated(count, spacing, rng, lambda n: points[n],
-                   lambda trial: trial[np.hypot(trial[:, 0], trial[:, 1]) <= limit], fits, place, candidates)
+    grow_saturated(count, spacing, rng, lambda n: points[n], inside, fits, place, candidates)
     return points[len(fixed):count].copy()
 
 

@@ -23,13 +23,14 @@ ROW = math.sqrt(3.0) / 2.0
 @dataclass(frozen=True)
 class TargetBlock:
     """Sites (N, 2) in d0 with the surface row at y = 0 and x centred on 0, bonds (M, 2) at rest
-    length d0, held (N,) bool: the sides' outermost sites and the bottom row."""
+    lengths rest_lengths (None: d0), held (N,) bool: the sides' outermost sites and the bottom row."""
 
     width: float
     thickness: float
     positions: np.ndarray
     bonds: np.ndarray
     held: np.ndarray
+    rest_lengths: np.ndarray | None = None   # None: every bond at d0 (the triangular block)
 
     @property
     def n_points(self):
@@ -60,6 +61,42 @@ def build_target(width, thickness):
     x, y = positions.T
     held = (y < y.min() + 1e-9) | (x < x.min() + 1.0 - 1e-9) | (x > x.max() - 1.0 + 1e-9)
     return TargetBlock(float(width), float(thickness), positions, bonds, held)
+
+
+def build_random_target(width, thickness, network_seed):
+    """The random network's block (the random disk's rule, docs/models.md): rows of points 1 d0
+    apart on its four edges (the surface y = 0, the bottom, the sides: smooth and sliver-free edges,
+    as the disk's rim), a saturated Poisson-disk interior at least MIN_SPACING / 2 inside them, its
+    Delaunay bonds at their initial lengths; its side columns and bottom row held. The same seed
+    gives the same block. SceneError for a block under 3 d0 either way."""
+    from .random_network import MIN_SPACING, check_seed, delaunay_bonds, poisson_disk_around
+
+    if not (width >= 3 and thickness >= 3):
+        raise SceneError(f"a target block needs width and thickness >= 3 d0, got {width:g} x {thickness:g}")
+    check_seed(network_seed)
+    rng = np.random.default_rng(network_seed)
+    half = 0.5 * width
+    across = np.arange(math.ceil(-half - 1e-9), math.floor(half + 1e-9) + 1, dtype=float)
+    depth = np.arange(1, int(math.floor(thickness + 1e-9)), dtype=float)
+    bottom = -depth[-1] - 1.0 if len(depth) else -thickness
+    surface = np.column_stack((across, np.zeros_like(across)))
+    floor = np.column_stack((across, np.full_like(across, bottom)))
+    sides = np.vstack([np.column_stack((np.full_like(depth, x), -depth)) for x in (across[0], across[-1])])
+    fixed = np.vstack((surface, floor, sides))
+    inset = 0.5 * MIN_SPACING
+    low, high = (across[0] + inset, bottom + inset), (across[-1] - inset, -inset)
+    extent = max(across[-1] - across[0], -bottom)
+
+    def inside(trial):
+        keep = (trial[:, 0] >= low[0]) & (trial[:, 0] <= high[0]) & (trial[:, 1] >= low[1]) & (trial[:, 1] <= high[1])
+        return trial[keep]
+
+    interior = poisson_disk_around(fixed, MIN_SPACING, rng, (across[0], bottom), extent, inside)
+    positions = np.vstack((fixed, interior))
+    bonds, lengths = delaunay_bonds(positions)
+    x, y = positions.T
+    held = (y < bottom + 1e-9) | (x < across[0] + 1e-9) | (x > across[-1] - 1e-9)
+    return TargetBlock(float(width), float(thickness), positions, bonds, held, lengths)
 
 
 def wave_return_time(block, longitudinal_speed, contact_x=0.0):
