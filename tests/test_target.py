@@ -173,3 +173,27 @@ def test_a_disk_on_a_random_block_conserves_energy():
     scene, run = _on("block", 0.0, target_lattice="random", target_seed=3, target_width=8.0, target_thickness=2.0)
     assert run.energy_drift_max < 1e-6 and 0.8 < run.cor < 1.0
     assert run.settings["target_sites"] != _on("block", 0.0)[1].settings["target_sites"]
+
+
+def test_a_disk_site_through_the_blocks_surface_stops_the_deck_with_a_clear_error(tmp_path):
+    """The deck stops (fix halt torn_through) once a disk site comes closer to a block site than
+    -var torn (0.5 d0 by default, where the pair alone pushes with V0 a e^-1.5, far past any
+    contact's): asked to stop at 3 d0, a distance every contact reaches, it does, and reports no COR."""
+    import subprocess
+    from pathlib import Path
+    import sys
+
+    from diskimpact.model_a.block_run import DECK, interaction_cutoff
+    from diskimpact.model_a.deck_files import target_data_text
+
+    disk, block = build_disk(4), build_target(32, 8)
+    cut = interaction_cutoff(3.0)
+    resting = disk.positions + np.array([0.0, disk.rim_depth])
+    lift = start_lift(resting, block.positions, 3.0, 1.5, cut, 1e-6 * 0.5 * 0.01 * disk.n_points)
+    (tmp_path / "data").write_text(target_data_text(disk, lift, block, 1.0))
+    lmp = Path(sys.prefix) / "bin" / "lmp"
+    run = subprocess.run([str(lmp), "-in", str(DECK), "-var", "datafile", str(tmp_path / "data"), "-var", "v", "0.1",
+                          "-var", "dt", "0.0064", "-var", "cut", repr(cut), "-var", "torn", "3.0",
+                          "-var", "out", str(tmp_path / "o"), "-log", "none"], capture_output=True, text=True)
+    assert run.returncode != 0 and "torn_through" in run.stdout + run.stderr
+    assert not (tmp_path / "o.result.txt").exists()
