@@ -108,9 +108,8 @@ def summarise(disk, positions, wall_decay, wall_strength, offsets=None):
     seen = positions[:, 1] + offsets
     _, slope, _ = _wall_terms(seen, wall_decay, wall_strength)
     ycm, ymin = float(positions[:, 1].mean()), float(seen.min())
-    if disk.rest_lengths is None:   # the triangular lattice: its centre of mass is its centre
-        rest_lowest = float((disk.positions[:, 1] + offsets).min())
-        compression = disk.rim_depth + float(disk.positions[:, 1].min()) - rest_lowest - (ycm - ymin)
+    if disk.rest_lengths is None:   # the triangular lattice: its centre of mass is its centre (at y = 0)
+        compression = -float((disk.positions[:, 1] + offsets).min()) - (ycm - ymin)
     else:
         compression = static_compression(disk, positions, seen)
     return {"positions": positions, "compression": compression,

@@ -19,7 +19,7 @@ from ..errors import ContactNotOverError
 from ..models import SceneError
 from ..network import disks
 from ..network.target import build_random_target, build_target, start_lift, wave_return_time
-from .deck import deck_word, run_deck
+from .deck import SERIES_COLUMNS, deck_word, read_result, read_series, run_deck
 from .deck_files import target_data_text
 
 DECK = paths.deck("impact_target_A.lmp")
@@ -123,18 +123,15 @@ def run_on_block(scene, disk, verbose=False):
                      "seriesfile": deck_word(f"{prefix}.series.txt"), "resultfile": deck_word(f"{prefix}.result.txt"),
                      "finaldata": deck_word(f"{prefix}.final.data")}
         positions, version = run_deck(DECK, variables, work / "log.lammps", verbose, scene.impact_velocity)
-        values = dict(line.split() for line in Path(f"{prefix}.result.txt").read_text().splitlines() if line.strip())
-        data = np.loadtxt(f"{prefix}.series.txt", comments="#", ndmin=2)
+        result = read_result(f"{prefix}.result.txt")
+        series = read_series(f"{prefix}.series.txt", SERIES_COLUMNS + ("xcm", "tangential_force"))
         frames = read_surface(Path(f"{prefix}.surface.dump"))
-    result = {key: (int(value) if key in ("steps", "contact_over") else float(value)) for key, value in values.items()}
     if result["contact_over"] != 1:
         raise ContactNotOverError(f"model A, v = {scene.impact_velocity} c: contact with the block not over after "
                                   f"{scene.max_steps} steps")
-    series = {name: data[:, k] for k, name in enumerate(("step", "time", "ycm", "vcm", "ymin", "force",
-                                                          "wall_energy", "drift", "xcm", "tangential_force"))}
     kinetic = 0.5 * disk.n_points * (v * v + vt * vt)
-    # the block's c_l: sqrt(9/8) for the triangular lattice, the random network's measured 1.035
-    longitudinal = (1.0348 if scene.target_lattice == "random" else math.sqrt(9.0 / 8.0)) * math.sqrt(scene.target_stiffness)
+    # the block's c_l, its network's (sqrt(9/8) for the triangular lattice), springs k_w/k_d times stiffer
+    longitudinal = disks.CONSTANTS[scene.target_lattice].longitudinal_speed * math.sqrt(scene.target_stiffness)
     settings = {"gap": lift, "target_sites": block.n_points, "target_held_sites": int(block.held.sum()),
                 "target_width_d0": block.width, "target_thickness_d0": block.thickness,
                 "interaction": "V0 exp(-a r) between every disk and block site closer than the cutoff, shifted to 0 there",

@@ -67,6 +67,23 @@ def deck_variables(scene, datafile, tablefile, out_prefix, trajectory=None):
     }
 
 
+# The sampled series of impact_A.lmp (impact_target_A.lmp adds the disk's x and its tangential force).
+SERIES_COLUMNS = ("step", "time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift")
+INTEGER_RESULTS = ("steps", "contact_over", "free_steps")
+
+
+def read_result(path):
+    """{name: value} of a deck's result file (lines `name value`; steps and flags as integers)."""
+    values = dict(line.split() for line in Path(path).read_text().splitlines() if line.strip())
+    return {key: (int(v) if key in INTEGER_RESULTS else float(v)) for key, v in values.items()}
+
+
+def read_series(path, columns=SERIES_COLUMNS):
+    """{column: 1D array} of a deck's sampled series file."""
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    return {name: data[:, k] for k, name in enumerate(columns)}
+
+
 def deck_word(path):
     """`path` as one word of a LAMMPS command, whatever spaces it holds.
 

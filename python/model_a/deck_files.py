@@ -41,14 +41,21 @@ def disk_springs(disk, quartic=0.0):
     k_b = 0: bond_style harmonic, E = K (r - r0)^2, coefficients (K, r0) with K = kappa/2.
     k_b > 0: bond_style class2, E = K2 x^2 + K3 x^3 + K4 x^4, coefficients (r0, K2, K3, K4) =
     (r0, kappa/2, 0, k_b/4)."""
-    if disk.rest_lengths is None:
-        types, lengths = np.ones(len(disk.bonds), dtype=np.int64), [1.0]
+    return spring_types(disk.rest_lengths, len(disk.bonds), units.LAMMPS_BOND_K, quartic)
+
+
+def spring_types(rest_lengths, count, k, quartic):
+    """(bond types (count,) from 1, the coefficients of each type, the bond style) of `count`
+    springs of LAMMPS K = `k` (kappa/2) and quartic coefficient k_b = `quartic`, one type per
+    distinct rest length (rest_lengths None: every spring at d0); see disk_springs."""
+    if rest_lengths is None:
+        types, lengths = np.ones(count, dtype=np.int64), [1.0]
     else:
-        unique, inverse = np.unique(np.asarray(disk.rest_lengths, dtype=float), return_inverse=True)
+        unique, inverse = np.unique(np.asarray(rest_lengths, dtype=float), return_inverse=True)
         types, lengths = inverse.astype(np.int64) + 1, [float(r0) for r0 in unique]
     if quartic == 0:
-        return types, [(units.LAMMPS_BOND_K, r0) for r0 in lengths], "harmonic"
-    return types, [(r0, units.LAMMPS_BOND_K, 0.0, quartic / 4.0) for r0 in lengths], BOND_STYLES[1]
+        return types, [(k, r0) for r0 in lengths], "harmonic"
+    return types, [(r0, k, 0.0, quartic / 4.0) for r0 in lengths], BOND_STYLES[1]
 
 
 BOND_STYLES = ("harmonic", "class2")   # the deck's -var bonds: harmonic springs, or with the quartic term
@@ -66,15 +73,9 @@ def target_data_text(disk, lift, block, stiffness_ratio, quartic=0.0, upstream=0
     sites; molecule 2); the disk's bond types (disk_springs) and the block's after them, its
     spring constant k_w = stiffness_ratio kappa, one type per rest length (d0 for the triangular block)."""
     disk_types, coefficients, style = disk_springs(disk, quartic)
-    k_block = stiffness_ratio * units.LAMMPS_BOND_K
-    if block.rest_lengths is None:
-        block_types, block_lengths = np.zeros(len(block.bonds), dtype=np.int64), [1.0]
-    else:
-        unique, block_types = np.unique(np.asarray(block.rest_lengths, dtype=float), return_inverse=True)
-        block_lengths = [float(r0) for r0 in unique]
-    block_coefficients = [(k_block, r0) if style == "harmonic" else (r0, k_block, 0.0, stiffness_ratio * quartic / 4.0)
-                          for r0 in block_lengths]
-    block_type = len(coefficients) + 1 + np.asarray(block_types, dtype=np.int64)
+    block_types, block_coefficients, _ = spring_types(block.rest_lengths, len(block.bonds),
+                                                      stiffness_ratio * units.LAMMPS_BOND_K, stiffness_ratio * quartic)
+    block_type = len(coefficients) + block_types
     points = disk.positions + np.array([upstream, disk.rim_depth + lift])
     everything = np.vstack((points, block.positions))
     low, high = everything.min(axis=0), everything.max(axis=0)

@@ -13,8 +13,6 @@ from pathlib import Path
 import shutil
 import tempfile
 
-import numpy as np
-
 from .. import paths
 from ..errors import ContactNotOverError
 from ..models import Knob, RunCost, SceneError
@@ -23,13 +21,12 @@ from ..network.network_model import LATTICE, LATTICE_ANGLE, NETWORK_SEED, RADIUS
     lattice_trajectory, network_result
 from ..network.start_gap import gap_for
 from ..trajectory import frame_steps
-from .deck import deck_variables, run_deck
+from .deck import deck_variables, read_result, read_series, run_deck
 from .deck_files import WALL_TABLE_POINTS, write_disk_data, write_wall_table
 
 DECK = paths.deck("impact_A.lmp")
 WALL_FORMS = ("table", "lepton")
 TARGETS = ("wall", "block", "held_block")
-SERIES_COLUMNS = ("step", "time", "ycm", "vcm", "ymin", "force", "wall_energy", "drift")
 
 
 class LatticeModel(SpringNetworkModel):
@@ -130,8 +127,8 @@ class LatticeModel(SpringNetworkModel):
             variables = deck_variables(scene, datafile, tablefile, prefix, trajectory)
             positions, lammps_version = run_deck(DECK, variables, work / "log.lammps", verbose,
                                                  scene.impact_velocity)
-            result = _read_result(work / "impact.result.txt")
-            series = _read_series(work / "impact.series.txt")
+            result = read_result(work / "impact.result.txt")
+            series = read_series(work / "impact.series.txt")
         if result["contact_over"] != 1:
             raise ContactNotOverError(
                 f"model A, v = {scene.impact_velocity} c: contact not over after {scene.max_steps} steps")
@@ -199,16 +196,6 @@ def _input_folder():
     folder = Path(tempfile.mkdtemp(prefix="diskimpact-A-inputs-"))
     atexit.register(shutil.rmtree, folder, ignore_errors=True)
     return folder
-
-
-def _read_result(path):
-    values = dict(line.split() for line in Path(path).read_text().splitlines() if line.strip())
-    return {key: (int(v) if key in ("steps", "contact_over", "free_steps") else float(v)) for key, v in values.items()}
-
-
-def _read_series(path):
-    data = np.loadtxt(path, comments="#", ndmin=2)
-    return {name: data[:, k] for k, name in enumerate(SERIES_COLUMNS)}
 
 
 def _impact_result(scene, disk, result, series, positions, lammps_version):

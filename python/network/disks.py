@@ -38,6 +38,11 @@ class ElasticConstants:
     def sound_speed(self):
         return math.sqrt(self.young / self.density)
 
+    @property
+    def longitudinal_speed(self):
+        """c_l = c / sqrt(1 - sigma^2) in plane stress (sqrt(9/8) for the triangular lattice)."""
+        return self.sound_speed / math.sqrt(1.0 - self.poisson**2)
+
 
 TRIANGULAR = ElasticConstants(units.LATTICE_YOUNG, units.LATTICE_POISSON, units.LATTICE_DENSITY)
 RANDOM = ElasticConstants(young=1.1099, poisson=0.2886, density=1.1306)

@@ -108,11 +108,11 @@ def wave_return_time(block, longitudinal_speed, contact_x=0.0):
     return 2.0 * nearest / longitudinal_speed
 
 
-def interaction(disk_positions, target_positions, decay, strength, cutoff):
+def interaction(disk_positions, target_positions, decay, strength, cutoff, tree=None):
     """(energy, forces (N, 2) on the disk's sites) of sum V0 (exp(-a r) - exp(-a r_c)) over every
     disk-target pair closer than the cutoff r_c (shifted to zero there, as LAMMPS' pair_modify
-    shift yes makes it); kappa d0^2 and kappa d0."""
-    tree = cKDTree(target_positions)
+    shift yes makes it); kappa d0^2 and kappa d0. tree: cKDTree(target_positions), if made already."""
+    tree = cKDTree(target_positions) if tree is None else tree
     pairs = cKDTree(disk_positions).query_ball_tree(tree, cutoff)
     forces = np.zeros_like(disk_positions)
     energy = 0.0
@@ -132,9 +132,11 @@ def start_lift(disk_positions, target_positions, decay, strength, cutoff, energy
     the disk with the block is `energy` (kappa d0^2; the flat wall's gap_tolerance m v^2/2 per
     site, summed), by bisection; `disk_positions` with the lowest site at y = 0."""
     low, high = 0.0, cutoff
+    tree = cKDTree(target_positions)
     for _ in range(60):
         middle = 0.5 * (low + high)
-        if interaction(disk_positions + np.array([0.0, middle]), target_positions, decay, strength, cutoff)[0] > energy:
+        lifted = disk_positions + np.array([0.0, middle])
+        if interaction(lifted, target_positions, decay, strength, cutoff, tree)[0] > energy:
             low = middle
         else:
             high = middle
