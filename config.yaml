@@ -27,10 +27,11 @@ profiles:
         - {model: B, modes: 437, poisson_ratio: 0.2886}   # the continuum with the network's sigma (network.disks.RANDOM)
     oblique:                       # figure 12, beyond the paper (`snakemake -j2 extended`): oblique impacts on a block
       velocity: 0.1                # |v|, c; each oblique impact also runs head-on at |v| cos(psi)
+      normal_velocity: 0.05        # and at this normal speed (the block only)
       tan_angles: [0, 1, 3]
       models:
         - {model: A, radius: 4, dt: 6.4e-3, target: block, target_width: 20, target_thickness: 12}
-        - {model: A, radius: 4, dt: 6.4e-3, target: held_block, target_width: 20, target_thickness: 12}
+        - {model: A, radius: 4, dt: 6.4e-3, target: held_block, target_width: 20, target_thickness: 12, normal_velocity: null}
     smooth_static:                 # figure 11, beyond the paper (`snakemake -j2 extended`): the static law on smooth rims
       loads: [1.0e-4, 1.0e-2, 4]
       models:
@@ -93,10 +94,13 @@ profiles:
         - {model: B, modes: 1189, poisson_ratio: 0.2886}   # the network's sigma (its box holds 1125 modes); the paper's step
     oblique:                       # figure 12, beyond the paper (`snakemake -j2 extended`): oblique impacts on a block
       velocity: 0.1                # |v|, c (Kuninaka and Hayakawa's); each also runs head-on at |v| cos(psi)
-      tan_angles: [0, 0.5, 1, 2, 3]   # tan 5 and 10 start 35 and 77 d0 upstream: a block of 45R (docs/models.md)
-      models:                      # a block with no wave back under the disk before the contact ends at 0.1c (docs/models.md)
-        - {model: A, radius: 4, dt: 6.4e-3, target: block, target_width: 20, target_thickness: 12, target_stiffness: [0.5, 2.0]}
-        - {model: A, radius: 4, dt: 6.4e-3, target: held_block, target_width: 20, target_thickness: 12}
+      normal_velocity: 0.05        # and a second series at this normal speed, |v| = v_n / cos(psi)
+      tan_angles: [0, 0.5, 1, 2, 3, 5, 10]   # tan 10 starts 77 d0 upstream (R = 4): a block 45R wide holds it (docs/models.md)
+      models:                      # 45R x 12R: no wave back under the disk before a 0.1c head-on contact ends (docs/models.md)
+        - {model: A, radius: 4, dt: 6.4e-3, target: block, target_width: 45, target_thickness: 12, target_stiffness: [0.5, 2.0]}
+        - {model: A, radius: 4, dt: 6.4e-3, target: held_block, target_width: 45, target_thickness: 12, normal_velocity: null}
+        - {model: A, radius: 4, dt: 6.4e-3, target: block, target_lattice: random, target_seed: [1, 2, 3, 4, 5],   # five networks: the spread
+           target_width: 20, target_thickness: 12, target_stiffness: 2.0, tan_angles: [0, 1, 2, 3], normal_velocity: null}
     smooth_static:                 # figure 11, beyond the paper (`snakemake -j2 extended`): the static law on smooth rims
       loads: [1.0e-4, 1.0e-2, 9]   # figure 2's
       models:
@@ -190,6 +194,14 @@ calibration:                    # table: where it is written (default results/ca
         - knob: dt
           reference: 8.0e-4
           values: [1.6e-3, 3.2e-3, 6.4e-3, 1.28e-2, 2.56e-2, 5.12e-2, 8.0e-2]
+          tunable: true
+    - name: A_block_R4                    # model A on a target block (issue 22): any block size, seed and angle (at its normal speed), k_w/k_d <= 2
+      scene: {model: A, radius: 4, target: block, target_stiffness: 2.0}
+      velocities: [0.01, 0.03, 0.1, 0.2]
+      ladders:
+        - knob: dt
+          reference: 8.0e-4
+          values: [1.6e-3, 3.2e-3, 6.4e-3, 1.28e-2, 2.56e-2]
           tunable: true
     - name: A_R40                         # figure 3's disks: the contact time at R = 40 (R = 20's does not carry over)
       scene: {model: A, radius: 40}

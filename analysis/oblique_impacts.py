@@ -1,25 +1,46 @@
-"""Figure 12 and its numbers: oblique impacts against tan(psi) (the `oblique` study's table), each
-curve's normal COR beside the head-on COR at the same normal speed (role reference), the excess
-of one over the other, beta and the spin, and the local-tilt theory (diskimpact.oblique) with the
-tilt each run measured under the disk at its peak force, not fitted. Curves are the table's
-`curve` column; no model is named."""
+"""Figure 12 and its numbers: oblique impacts against tan(psi) (the `oblique` study's table).
+
+Two series (the rows' tag speed): `total`, at a fixed |v|, each oblique impact beside the head-on
+one at its normal speed |v| cos(psi) (role reference); `normal`, at a fixed normal speed, its tan 0
+run the reference of every angle. For each curve: the normal COR, the excess over that head-on
+COR, beta and the spin, and the local-tilt theory (diskimpact.oblique) with the tilt each run
+measured under the disk at its peak force, not fitted. Curves that differ only in their network's
+seed (target_seed, network_seed) form one group: its mean, its spread over the seeds, and where
+each seed's e first passes 1 and peaks. Curves are the table's `curve` column; no model is named.
+"""
 
 from collections import defaultdict
 import math
+import re
+
+import numpy as np
 
 from diskimpact.oblique import tilted_plane_cor
 
+SEED = re.compile(r" (?:target|network)_seed=\d+")
+NORMAL_SUFFIX = ", fixed v_n"   # the label of a curve of the normal-speed series
+
+
+def series_label(row):
+    """The row's curve, with NORMAL_SUFFIX for the fixed-normal-speed series (tag speed normal;
+    rows from before the tag are the |v| series)."""
+    return row["curve"] + (NORMAL_SUFFIX if row.get("tag_speed") == "normal" else "")
+
 
 def curves(rows):
-    """{curve: {tan: {oblique: row, reference: row}}}; tan = 0's oblique run is its own reference."""
+    """{label: {tan: {oblique: row, reference: row}}}. A tan = 0 run is its own reference; in the
+    normal-speed series it is every angle's."""
     out = defaultdict(lambda: defaultdict(dict))
     for row in rows:
-        tangent = float(row["tag_tan_angle"])
-        out[row["curve"]][tangent][row["tag_role"]] = row
-    for by_tan in out.values():
-        if 0.0 in by_tan and "oblique" in by_tan[0.0]:
-            by_tan[0.0].setdefault("reference", by_tan[0.0]["oblique"])
-    return {curve: dict(sorted(by_tan.items())) for curve, by_tan in out.items()}
+        out[series_label(row)][float(row["tag_tan_angle"])][row["tag_role"]] = row
+    for label, by_tan in out.items():
+        head_on = by_tan.get(0.0, {}).get("oblique")
+        if head_on is None:
+            continue
+        for tangent, pair in by_tan.items():
+            if tangent == 0.0 or label.endswith(NORMAL_SUFFIX):
+                pair.setdefault("reference", head_on)
+    return {label: dict(sorted(by_tan.items())) for label, by_tan in out.items()}
 
 
 def _value(row, key, default=0.0):
@@ -29,7 +50,7 @@ def _value(row, key, default=0.0):
 
 def curve_table(by_tan):
     """One dict per tan(psi): e, the head-on e at the normal speed, their difference, beta, spin,
-    the measured tilt and the tilt theory's e."""
+    the measured tilt, the tilt theory's e, and whether a reflected wave came back in the contact."""
     table = []
     for tangent, pair in by_tan.items():
         if "oblique" not in pair or "reference" not in pair:
@@ -37,10 +58,12 @@ def curve_table(by_tan):
         oblique, reference = pair["oblique"], pair["reference"]
         angle = math.degrees(math.atan(tangent))
         tilt = _value(oblique, "surface_tilt_at_peak_force")
-        table.append({"tan_angle": tangent, "angle": angle, "cor": oblique["cor"], "head_on_cor": reference["cor"],
+        table.append({"tan_angle": tangent, "angle": angle, "speed": float(oblique["impact_velocity"]),
+                      "cor": oblique["cor"], "head_on_cor": reference["cor"],
                       "excess": oblique["cor"] - reference["cor"],
                       "tangential_cor": _value(oblique, "tangential_cor", -1.0), "spin": _value(oblique, "spin"),
-                      "tilt": tilt, "tilt_theory": tilted_plane_cor(angle, reference["cor"], tilt)})
+                      "tilt": tilt, "tilt_theory": tilted_plane_cor(angle, reference["cor"], tilt),
+                      "waves_returned": int(_value(oblique, "waves_returned"))})
     return table
 
 
@@ -58,52 +81,115 @@ def first_above_one(table, margin=ABOVE_ONE):
     return table[0]["tan_angle"] if table and table[0]["cor"] >= level else None
 
 
-def oblique_summary(rows):
-    summary = {"what": "normal COR e = v_n'/v_n against tan(psi) at the study's |v|, the head-on e at the same "
-                       "normal speed, their difference, beta, the spin w' R/|v|, the surface's tilt under the disk at "
-                       "its peak force (degrees) and the local-tilt theory's e with that tilt; one network each",
-               "curves": {}}
-    for curve, by_tan in curves(rows).items():
+def peak(table):
+    """{tan_angle, cor} of the largest e, and whether it lies inside the sampled angles (a peak
+    at the last angle is only a lower bound on where it lies)."""
+    if not table:
+        return None
+    top = max(range(len(table)), key=lambda k: table[k]["cor"])
+    return {"tan_angle": table[top]["tan_angle"], "cor": table[top]["cor"], "inside": 0 < top < len(table) - 1}
+
+
+AVERAGED = ("cor", "head_on_cor", "excess", "tangential_cor", "spin", "tilt", "tilt_theory")
+
+
+def group_table(tables):
+    """Per tan(psi) that every member has: the mean of each AVERAGED column over the members and
+    its sample standard deviation (`<column>_spread`, 0 for one member), and how many members saw
+    a reflected wave come back."""
+    common = sorted(set.intersection(*({r["tan_angle"] for r in t} for t in tables)))
+    points = []
+    for tangent in common:
+        members = [next(r for r in t if r["tan_angle"] == tangent) for t in tables]
+        point = {"tan_angle": tangent, "angle": members[0]["angle"], "speed": members[0]["speed"]}
+        for column in AVERAGED:
+            values = np.array([m[column] for m in members], dtype=float)
+            point[column] = float(values.mean())
+            point[f"{column}_spread"] = float(values.std(ddof=1)) if len(values) > 1 else 0.0
+        point["waves_returned"] = sum(m["waves_returned"] for m in members)
+        points.append(point)
+    return points
+
+
+def groups(rows):
+    """{group label: {member label: its curve_table}}: curves alike but for their seeds together."""
+    out = defaultdict(dict)
+    for label, by_tan in curves(rows).items():
         table = curve_table(by_tan)
-        peak = max(table, key=lambda r: r["cor"]) if table else None
-        summary["curves"][curve] = {"points": table, "first_above_one": first_above_one(table),
-                                    "peak": None if peak is None else {"tan_angle": peak["tan_angle"], "cor": peak["cor"]},
-                                    "largest_excess": max((r["excess"] for r in table), key=abs, default=None)}
+        if table:
+            out[SEED.sub("", label)][label] = table
+    return dict(sorted(out.items()))
+
+
+def oblique_summary(rows):
+    summary = {"what": "normal COR e = v_n'/v_n against tan(psi), the head-on e at the same normal speed, their "
+                       "difference, beta, the spin w' R/|v|, the surface's tilt under the disk at its peak force "
+                       "(degrees) and the local-tilt theory's e with that tilt. A group is the curves alike but "
+                       "for their network's seed: each column its mean and its spread (sample standard "
+                       "deviation) over them; first_above_one and peak per seed (a peak not `inside` the "
+                       "sampled angles lies at the last one). Labels ending ', fixed v_n' are the series at one "
+                       "normal speed (|v| = v_n / cos psi); the others at one |v|.",
+               "above_one_margin": ABOVE_ONE, "groups": {}}
+    for label, members in groups(rows).items():
+        points = group_table(list(members.values()))
+        summary["groups"][label] = {
+            "seeds": len(members), "points": points,
+            "first_above_one": {m: first_above_one(t) for m, t in members.items()},
+            "peak": {m: peak(t) for m, t in members.items()},
+            "largest_excess": max((p["excess"] for p in points), key=abs, default=None),
+            "largest_excess_spread": max((p["excess_spread"] for p in points), default=None)}
     return summary
 
 
 def figure_oblique(rows, png_path):
-    """Figure 12: (a) e against tan(psi) per curve (solid), the head-on e at the same normal speed
-    (dashed), e = 1; (b) the excess of e over that head-on e (solid) and the tilt theory's (dotted,
-    its tilt measured); (c) beta (solid) and the spin w' R/|v| (open, right axis)."""
+    """Figure 12: (a) e against tan(psi) at one |v| (solid), the head-on e at the same normal speed
+    (dashed), e = 1; (b) e at one normal speed (solid) and its head-on e (dashed); (c) the excess
+    of e over that head-on e (solid; circles |v|, squares v_n) and the tilt theory's (dotted, its
+    tilt measured); (d) beta (solid) and the spin w' R/|v| (open, right axis). A group over seeds
+    is drawn as its mean with the spread as error bars."""
     from .figures import STYLE, plt, save
 
     with plt.rc_context(STYLE):
-        fig, (ax, ax_excess, ax_slip) = plt.subplots(1, 3, figsize=(15, 4.4))
-        fig.subplots_adjust(wspace=0.4)
+        fig, axes = plt.subplots(2, 2, figsize=(12, 8.4))
+        fig.subplots_adjust(wspace=0.38, hspace=0.32)
+        (ax_total, ax_normal), (ax_excess, ax_slip) = axes
         ax_spin = ax_slip.twinx()
         colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-        for k, (curve, by_tan) in enumerate(sorted(curves(rows).items())):
-            table = curve_table(by_tan)
-            if not table:
-                continue
-            colour = colours[k % len(colours)]
-            t = [r["tan_angle"] for r in table]
-            ax.plot(t, [r["cor"] for r in table], "o-", color=colour, ms=4, label=curve)
-            ax.plot(t, [r["head_on_cor"] for r in table], "--", color=colour, lw=0.9)
-            ax_excess.plot(t, [r["excess"] for r in table], "o-", color=colour, ms=4, label=curve)
-            ax_excess.plot(t, [r["tilt_theory"] - r["head_on_cor"] for r in table], ":", color=colour, lw=1.2)
-            ax_slip.plot(t, [r["tangential_cor"] for r in table], "o-", color=colour, ms=4, label=curve)
-            ax_spin.plot(t, [r["spin"] for r in table], "s--", color=colour, ms=3, mfc="none")
-        ax.axhline(1.0, color="k", lw=0.6)
-        ax.set_xlabel(r"$\tan\psi$")
-        ax.set_ylabel(r"normal COR $e = -v_n'/v_n$")
-        ax.set_title("solid: oblique at $|v|$; dashed: head-on at the same $v_n$", fontsize=9)
-        ax.legend(fontsize=6)
+        by_family = {}
+        for label in groups(rows):
+            by_family.setdefault(label.removesuffix(NORMAL_SUFFIX), len(by_family))
+        for label, members in groups(rows).items():
+            points = group_table(list(members.values()))
+            normal = label.endswith(NORMAL_SUFFIX)
+            colour = colours[by_family[label.removesuffix(NORMAL_SUFFIX)] % len(colours)]
+            marker = "s" if normal else "o"
+            shown = label + (f" ({len(members)} seeds)" if len(members) > 1 else "")
+            t = [p["tan_angle"] for p in points]
+
+            def line(ax, column, style="-", **options):
+                spread = [p[f"{column}_spread"] for p in points] if len(members) > 1 else None
+                ax.errorbar(t, [p[column] for p in points], yerr=spread, fmt=marker + style, color=colour, ms=4,
+                            capsize=2, **options)
+
+            ax = ax_normal if normal else ax_total
+            line(ax, "cor", label=shown)
+            ax.plot(t, [p["head_on_cor"] for p in points], "--", color=colour, lw=0.9)
+            line(ax_excess, "excess", label=shown)
+            ax_excess.plot(t, [p["tilt_theory"] - p["head_on_cor"] for p in points], ":", color=colour, lw=1.2)
+            line(ax_slip, "tangential_cor")
+            ax_spin.plot(t, [p["spin"] for p in points], marker + "--", color=colour, ms=3, mfc="none")
+        for ax, what in ((ax_total, "one $|v|$; dashed: head-on at the same $v_n = |v|\\cos\\psi$"),
+                         (ax_normal, "one normal speed $v_n$; dashed: head-on at $v_n$")):
+            ax.axhline(1.0, color="k", lw=0.6)
+            ax.set_xlabel(r"$\tan\psi$")
+            ax.set_ylabel(r"normal COR $e = -v_n'/v_n$")
+            ax.set_title(what, fontsize=9)
+            ax.legend(fontsize=6)
         ax_excess.axhline(0.0, color="k", lw=0.6)
         ax_excess.set_xlabel(r"$\tan\psi$")
         ax_excess.set_ylabel(r"$e - e_{\mathrm{head-on}}(v_n)$")
-        ax_excess.set_title("what the angle adds; dotted: tilt theory with the measured tilt", fontsize=9)
+        ax_excess.set_title("what the angle adds (circles: one $|v|$, squares: one $v_n$); dotted: tilt theory "
+                            "with the measured tilt", fontsize=8)
         ax_slip.axhline(-1.0, color="k", lw=0.6)
         ax_slip.set_xlabel(r"$\tan\psi$")
         ax_slip.set_ylabel(r"$\beta$ of the contact point (solid; $-1$: smooth)")

@@ -234,24 +234,36 @@ def build_sheet(profile, calibration=None):
 
 
 def _oblique(sheet, study):
-    """Beyond the paper (figure 12): every entry at each tan(psi) of the study with the speed |v|
-    (tags role oblique and tan_angle), and beside each oblique one the head-on impact at its normal
-    speed |v| cos(psi) (role reference): the COR falls with the normal speed, so the excess over
-    that head-on COR is what an oblique impact adds."""
+    """Beyond the paper (figure 12): every entry at each tan(psi) of the study (or of the entry's own
+    `tan_angles`), in two series (tag speed):
+    - `total`, at the speed |v| = `velocity` (Kuninaka and Hayakawa's convention), each oblique
+      impact (role oblique) beside the head-on one at its normal speed |v| cos(psi) (role
+      reference): the COR falls with the normal speed, so the excess over that head-on COR is what
+      an oblique impact adds;
+    - `normal`, with the study's `normal_velocity` (an entry's `normal_velocity: null` skips it):
+      |v| = v_n / cos(psi), every impact at the same normal speed, its own tan 0 run the reference.
+    Tags: role, tan_angle, speed."""
     if study is None:
         return
-    speed = study["velocity"]
     for entry in study["models"]:
         _sweep_keys_only("oblique", entry)
+        entry = dict(entry)
+        tangents = entry.pop("tan_angles", study["tan_angles"])
+        normal = entry.pop("normal_velocity", study.get("normal_velocity"))
+        tolerance = _tolerance(study, entry)
         for fields in expand(entry):
-            for tangent in study["tan_angles"]:
+            for tangent in tangents:
                 angle = math.degrees(math.atan(tangent))
-                tolerance = _tolerance(study, entry)
-                _impact(sheet, "oblique", fields | {"velocity": speed, "angle": angle},
-                        {"role": "oblique", "tan_angle": tangent}, tolerance)
+                cosine = math.cos(math.radians(angle))
+                tags = {"role": "oblique", "tan_angle": tangent}
+                _impact(sheet, "oblique", fields | {"velocity": study["velocity"], "angle": angle},
+                        tags | {"speed": "total"}, tolerance)
                 if tangent > 0:
-                    _impact(sheet, "oblique", fields | {"velocity": speed * math.cos(math.radians(angle))},
-                            {"role": "reference", "tan_angle": tangent}, tolerance)
+                    _impact(sheet, "oblique", fields | {"velocity": study["velocity"] * cosine},
+                            tags | {"role": "reference", "speed": "total"}, tolerance)
+                if normal is not None:
+                    _impact(sheet, "oblique", fields | {"velocity": normal / cosine, "angle": angle},
+                            tags | {"speed": "normal"}, tolerance)
 
 
 def _trajectories(sheet, study):

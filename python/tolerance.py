@@ -8,8 +8,9 @@ reference and the cost per impact. For a scene and a tolerance TOL on a measure:
    changes equal to the base's (the model may relax this: model A's calibration at R = 20
    covers larger disks); of several, the nearest (model A: the largest calibrated radius
    not above the scene's).
-2. The calibrated velocities that bracket the scene's (the one equal to it, or the nearest
-   below and above); at T > 0 also the smallest calibrated temperature >= T with its own
+2. The calibrated velocities that bracket the scene's normal speed (the one equal to it, or
+   the nearest below and above; a base is calibrated head-on, and its step taken to hold at any
+   angle at the same normal speed); at T > 0 also the smallest calibrated temperature >= T with its own
    bracketing velocities. Outside that range: the paper's settings, said on stderr.
 3. For each tunable ladder value, the predicted error
        safety x max(error at the bracketing rows).
@@ -54,7 +55,10 @@ DEFAULT_TABLE = paths.default_calibration_table()
 DEFAULT_SAFETY = 2.0
 STANDARD_ERROR = "standard_error"  # the measure of a bound relative to a sample mean's standard error
 # Scene fields that say what is simulated at which cost, never how accurately.
-_FREE_FIELDS = {"impact_velocity", "temperature", "seed", "sample_every", "max_steps"}
+# angle: a base calibrated head-on covers every angle at the same normal speed (the velocities it
+# brackets are normal speeds): exact on the rigid wall (e and the contact time do not depend on psi
+# there, tests/test_oblique.py), an assumption on a deformable target that `snakemake verify` checks
+_FREE_FIELDS = {"impact_velocity", "temperature", "seed", "sample_every", "max_steps", "angle"}
 
 
 @dataclass(frozen=True)
@@ -283,7 +287,7 @@ def _base_candidates(scene, base, tunable, error_column, safety, samples=1):
     else:
         calibrated_temperature = 0.0
     at = [r for r in tunable if r["temperature"] == calibrated_temperature]
-    velocities = _bracket([r["impact_velocity"] for r in at], scene.impact_velocity)
+    velocities = _bracket([r["impact_velocity"] for r in at], scene.normal_velocity)
     if not velocities:
         return (f"{base} at T/T0 = {calibrated_temperature:g} is calibrated for v/c in "
                 f"[{min(r['impact_velocity'] for r in at):g}, {max(r['impact_velocity'] for r in at):g}]")

@@ -81,6 +81,15 @@ $defs:
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
       tolerance: {$ref: "#/$defs/tolerance"}
+      tan_angles:
+        type: array
+        description: this entry's tan(psi) instead of the study's (oblique)
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, minimum: 0, maximum: 1000}
+      normal_velocity:
+        description: this entry's normal speed series instead of the study's; null, none (oblique)
+        oneOf: [{type: "null"}, {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}]
       velocity: {$ref: "#/$defs/velocity"}
       seed: {anyOf: [{$ref: "#/$defs/seed"}, {type: array, minItems: 1, uniqueItems: true, items: {$ref: "#/$defs/seed"}}]}
       dt: {anyOf: [{$ref: "#/$defs/dt"}, {type: array, minItems: 1, uniqueItems: true, items: {$ref: "#/$defs/dt"}}]}
@@ -219,12 +228,15 @@ $defs:
         description: >
           beyond the paper (`snakemake -j2 extended`): figure 12, the normal COR, beta and the spin
           against tan(psi) at the speed |v| = velocity, each oblique impact beside the head-on one at
-          its normal speed |v| cos(psi)
+          its normal speed |v| cos(psi); and, with normal_velocity, a second series at that normal
+          speed (|v| = v_n / cos(psi)). An entry may give its own tan_angles, and normal_velocity
+          (null: no such series for it)
         type: object
         required: [velocity, tan_angles, models]
         additionalProperties: false
         properties:
           velocity: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          normal_velocity: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
           tan_angles:
             type: array
             minItems: 1

@@ -100,7 +100,7 @@ def test_the_oblique_study_pairs_each_angle_with_the_head_on_impact_at_its_norma
 
     profile = yaml.safe_load((Path(__file__).parents[1] / "config.yaml").read_text())["profiles"]["quick"]
     rows = build_sheet(profile).select("oblique")
-    oblique = [r for r in rows if r.tags["role"] == "oblique"]
+    oblique = [r for r in rows if r.tags["role"] == "oblique" and r.tags["speed"] == "total"]
     reference = [r for r in rows if r.tags["role"] == "reference"]
     assert len(oblique) == 2 * len(profile["oblique"]["tan_angles"]) and len(reference) == len(oblique) - 2
     for row in reference:
@@ -115,8 +115,47 @@ def test_the_summary_reads_e_above_one_only_past_the_runs_own_error():
     from diskimpact.analysis.oblique_impacts import first_above_one, oblique_summary
 
     summary = oblique_summary(oblique_rows([0.0, 1.0, 2.0], [0.90, 0.99, 1.01], [0.90, 0.95, 0.97]))
-    (curve,) = summary["curves"].values()
+    (curve,) = summary["groups"].values()
     assert [p["excess"] for p in curve["points"]] == pytest.approx([0.0, 0.04, 0.04])
-    assert curve["first_above_one"] == pytest.approx(1.0 + (1.0001 - 0.99) / 0.02)
-    assert curve["peak"] == {"tan_angle": 2.0, "cor": 1.01}
+    assert curve["first_above_one"] == {"A R4 target=block": pytest.approx(1.0 + (1.0001 - 0.99) / 0.02)}
+    assert curve["peak"] == {"A R4 target=block": {"tan_angle": 2.0, "cor": 1.01, "inside": False}}
     assert first_above_one([{"tan_angle": 0.0, "cor": 0.99}, {"tan_angle": 3.0, "cor": 1.0 + 4.5e-9}]) is None
+
+
+def test_a_normal_speed_series_shares_its_head_on_run_and_seeds_make_one_group_with_a_spread():
+    from analysis_rows import oblique_rows
+    from diskimpact.analysis.oblique_impacts import NORMAL_SUFFIX, oblique_summary
+
+    rows = []
+    for seed, shift in ((1, 0.0), (2, 0.02)):
+        curve = "A R4 target_lattice=random" + ("" if seed == 1 else f" target_seed={seed}")
+        rows += oblique_rows([0.0, 1.0], [0.90 + shift, 0.95 + shift], [0.0, 0.93], curve)
+    normal = [r | {"tag_speed": "normal"} for r in oblique_rows([0.0, 2.0, 5.0], [0.8, 0.85, 0.82], [0, 0, 0])
+              if r["tag_role"] == "oblique"]
+    summary = oblique_summary(rows + normal)["groups"]
+    seeds = summary["A R4 target_lattice=random"]
+    assert seeds["seeds"] == 2 and len(seeds["first_above_one"]) == 2
+    assert [p["cor"] for p in seeds["points"]] == pytest.approx([0.91, 0.96])
+    assert seeds["points"][1]["cor_spread"] == pytest.approx(0.02 / math.sqrt(2))
+    assert seeds["points"][1]["excess"] == pytest.approx(0.03) and seeds["largest_excess_spread"] == pytest.approx(0.02 / math.sqrt(2))
+    fixed = summary["A R4 target=block" + NORMAL_SUFFIX]
+    assert [p["excess"] for p in fixed["points"]] == pytest.approx([0.0, 0.05, 0.02])   # every angle against tan 0
+    assert fixed["peak"]["A R4 target=block" + NORMAL_SUFFIX] == {"tan_angle": 2.0, "cor": 0.85, "inside": True}
+
+
+def test_the_normal_speed_series_keeps_v_n_and_an_entry_may_narrow_the_angles():
+    from diskimpact.sheet import build_sheet
+    import copy
+    import yaml
+    from pathlib import Path
+
+    profile = copy.deepcopy(yaml.safe_load((Path(__file__).parents[1] / "config.yaml").read_text())["profiles"]["quick"])
+    profile["oblique"]["normal_velocity"] = 0.02
+    profile["oblique"]["models"][1]["tan_angles"] = [0, 3]
+    rows = build_sheet(profile).select("oblique")
+    normal = [r for r in rows if r.tags["speed"] == "normal"]
+    assert len(normal) == len(profile["oblique"]["tan_angles"])
+    for row in normal:
+        assert row.scene().normal_velocity == pytest.approx(0.02, rel=1e-14) and row.tags["role"] == "oblique"
+    held = [r for r in rows if r.fields["target"] == "held_block"]
+    assert sorted({r.tags["tan_angle"] for r in held}) == [0, 3] and len(held) == 3

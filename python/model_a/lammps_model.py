@@ -68,7 +68,8 @@ class LatticeModel(SpringNetworkModel):
     def calibration_covers(self, name, calibrated, value):
         """A time step calibrated at radius R is taken to hold for larger disks (the bond and wall
         frequencies that limit it do not depend on R); the nearest calibrated radius below is
-        used (calibration_distance). This is an assumption, and it failed once: the contact time
+        used (calibration_distance). On a target block the same holds for the block's size and
+        network seed, and a step calibrated at one k_w/k_d for every softer block. This is an assumption, and it failed once: the contact time
         at R = 60 moved by 2e-3 with a step whose R = 20 error was 2e-4, so figure 3's disks have
         their own calibration at R = 40, and the verification rule checks the rest. A step
         calibrated on one random network is taken to hold for every other network_seed."""
@@ -76,6 +77,10 @@ class LatticeModel(SpringNetworkModel):
             return value >= calibrated
         if name == "network_seed":   # one random network's step for any other: the same bond and wall
             return True              # statistics (an assumption like the radius's; `snakemake verify` checks it)
+        if name in ("target_seed", "target_width", "target_thickness"):   # the block's network and size: the
+            return True              # step is set by its bonds and the interface, not by how far its edges are
+        if name == "target_stiffness":   # a block as stiff or softer: its bonds are no faster than calibrated
+            return value <= calibrated * (1 + 1e-12)
         return super().calibration_covers(name, calibrated, value)
 
     def calibration_distance(self, calibrated, params):
