@@ -154,6 +154,9 @@ profiles:
       every: 1000                  # steps between frames: 1.6 sqrt(m/kappa), 80 frames over the contact
       scenes:
         - {model: A, radius: 20, velocity: 0.1}   # T = 0 at the paper's step
+        # Kuninaka and Hayakawa's movies: 0.1c at tan psi = 2 and 10 onto figure 12's softer block (its own interval: 80 frames each)
+        - {model: A, radius: 4, dt: 6.4e-3, velocity: 0.1, angle: 63.43494882292201, target: block, target_width: 45, target_thickness: 12, target_stiffness: 0.5, every: 1000}
+        - {model: A, radius: 4, dt: 6.4e-3, velocity: 0.1, angle: 84.28940686250037, target: block, target_width: 45, target_thickness: 12, target_stiffness: 0.5, every: 2000}
 
 # `snakemake -j2 verify`: rerun this share of a profile's records (drawn with this seed among
 # those whose settings --tolerance chose) at the paper's settings, in `parts` parallel jobs.

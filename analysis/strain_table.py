@@ -4,7 +4,8 @@ call per frame, conclude; the table lands in `results`).
 
 The dump is read by MDAnalysis' LAMMPS dump reader, the same for every model (its layout:
 diskimpact.trajectory); the rest configuration, triangles and masses of its sites come from
-the record's .npz. MDAnalysis keeps positions in single precision, so strains are good to
+the record's .npz (on a target block the disk's, its first n_points sites: the block's are in the
+dump for the movie). MDAnalysis keeps positions in single precision, so strains are good to
 about 1e-6 of a site's distance from the box origin (a few 1e-6 for the lattice).
 
 One row per frame (units in COLUMN_UNITS):
@@ -56,6 +57,7 @@ class RunTrajectory:
     triangles: np.ndarray
     masses: np.ndarray
     radius: float
+    dumped: int = 0      # sites in the dump: more than the disk's on a target block (its sites follow the disk's)
 
     def universe(self):
         """The dump as an MDAnalysis Universe (positions sorted by id, time in the model's unit)."""
@@ -77,8 +79,14 @@ def open_trajectory(record_path):
     arrays = read_series(record_path, record)
     read_dump(record_path, record, arrays)
     radius = models.get(record.model).disk_radius(record.params)
-    return RunTrajectory(record, side_path(record_path, record, "trajectory", RERUN), arrays["trajectory_reference"],
-                         arrays["trajectory_triangles"], arrays["trajectory_masses"], radius)
+    reference, triangles, masses = (arrays[f"trajectory_{k}"] for k in ("reference", "triangles", "masses"))
+    dumped = len(reference)
+    if record.params.get("target", "wall") != "wall":   # the table is the disk's: the block's sites left out
+        disk = int(record.settings["n_points"])
+        reference, masses = reference[:disk], masses[:disk]
+        triangles = triangles[np.all(triangles < disk, axis=1)]
+    return RunTrajectory(record, side_path(record_path, record, "trajectory", RERUN), reference, triangles, masses,
+                         radius, dumped)
 
 
 class TrajectoryStrain(AnalysisBase):
@@ -88,9 +96,9 @@ class TrajectoryStrain(AnalysisBase):
     def __init__(self, trajectory, rings=RINGS, contact_fraction=CONTACT_FORCE_FRACTION, **kwargs):
         self.universe = trajectory.universe()
         super().__init__(self.universe.trajectory, **kwargs)
-        if self.universe.atoms.n_atoms != len(trajectory.reference):
+        if self.universe.atoms.n_atoms != (trajectory.dumped or len(trajectory.reference)):
             raise UnreadableRecord(f"{trajectory.dump}: {self.universe.atoms.n_atoms} sites, its record's .npz "
-                                   f"has {len(trajectory.reference)}")
+                                   f"has {trajectory.dumped or len(trajectory.reference)}")
         self.trajectory, self.rings, self.contact_fraction = trajectory, rings, contact_fraction
 
     def _prepare(self):
@@ -105,13 +113,14 @@ class TrajectoryStrain(AnalysisBase):
 
     def _single_frame(self):
         run, ts = self.trajectory, self._ts
-        positions = self.universe.atoms.positions[:, :2].astype(float)
-        velocities = self.universe.atoms.velocities[:, :2].astype(float)
+        disk = len(run.reference)
+        positions = self.universe.atoms.positions[:disk, :2].astype(float)
+        velocities = self.universe.atoms.velocities[:disk, :2].astype(float)
         strains = triangle_strains(run.reference, run.triangles, positions)
         relative = velocities - np.average(velocities, axis=0, weights=run.masses)
         kinetic = 0.5 * run.masses * np.sum(relative ** 2, axis=1) / self.impact_energy
         rings = np.bincount(self.ring, weights=kinetic, minlength=self.rings)
-        self.pushes.append(np.asarray(ts.data[WALL_FORCE_COLUMN], dtype=float))
+        self.pushes.append(np.asarray(ts.data[WALL_FORCE_COLUMN], dtype=float)[:disk])
         self.x.append(positions[:, 0])
         self.rows.append({
             "frame": ts.frame, "step": int(ts.data["step"]),

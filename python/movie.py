@@ -38,6 +38,7 @@ DEFAULT_MAX_FRAMES = 120
 DEFAULT_DPI = 80  # 640 x 480 pixels: 120 frames of a model A R = 20 disk stay under ~3 MB
 FIGURE_INCHES = (8.0, 6.0)  # inches of a frame
 WALL_DEPTH = 0.12  # R of hatched wall drawn below y = 0
+TARGET_DEPTH = 1.5  # R of a target block shown below its surface (its waves; the rest is off the view)
 VIEW_MARGIN = 0.08  # R of room around the disk's sites over the whole run
 VIEW_ASPECT = 1.3  # width over height of the view that fills FIGURE_INCHES beside the colour bar
 MAX_DPI, MAX_FPS = 300, 60
@@ -221,12 +222,26 @@ def colour_limits(values, colouring):
     return (-top, top) if colouring.diverging else (0.0, top)
 
 
+def disk_sites(frames):
+    """How many of the frames' sites are the disk's: all, or on a target block the first
+    n_points (the block's follow them, diskimpact.network.network_model.block_trajectory)."""
+    if frames.record.params.get("target", "wall") == "wall":
+        return frames.positions.shape[1]
+    return int(frames.record.settings["n_points"])
+
+
+def on_target(frames):
+    return disk_sites(frames) < frames.positions.shape[1]
+
+
 def view_limits(frames):
-    """((xlo, xhi), (ylo, yhi)) in R holding every site of every frame and the wall below,
-    widened to VIEW_ASPECT (the frame's free width: room for the force inset beside the disk)."""
-    low = frames.positions.min(axis=(0, 1)) - VIEW_MARGIN
-    high = frames.positions.max(axis=(0, 1)) + VIEW_MARGIN
-    ylo, yhi = -WALL_DEPTH, float(high[1])
+    """((xlo, xhi), (ylo, yhi)) in R holding every site of the disk in every frame and the wall
+    below (a target block: TARGET_DEPTH of it), widened to VIEW_ASPECT (the frame's free width:
+    room for the force inset beside the disk)."""
+    disk = frames.positions[:, :disk_sites(frames)]
+    low = disk.min(axis=(0, 1)) - VIEW_MARGIN
+    high = disk.max(axis=(0, 1)) + VIEW_MARGIN
+    ylo, yhi = -(TARGET_DEPTH if on_target(frames) else WALL_DEPTH), float(high[1])
     centre = 0.5 * float(low[0] + high[0])
     half_width = max(0.5 * float(high[0] - low[0]), 0.5 * VIEW_ASPECT * (yhi - ylo))
     return (centre - half_width, centre + half_width), (ylo, yhi)
@@ -236,8 +251,10 @@ def title(record, radius, length_unit):
     """'model A (A 20): R = 20 d0, v = 0.1 c, T = 0 T0'."""
     spec = models.get(record.model)
     params = record.params
+    angle = float(params.get("angle", 0.0))
     return (f"{record.model_label} ({spec.curve_label(params)}): R = {radius:g} {length_unit}, "
-            f"v = {params['impact_velocity']:g} c, T = {params['temperature']:g} T0")
+            f"v = {params['impact_velocity']:g} c" + (f" at {angle:.3g} deg" if angle else "")
+            + f", T = {params['temperature']:g} T0")
 
 
 def draw_scene(frames, values, colouring, limits, dpi=DEFAULT_DPI):
@@ -256,8 +273,9 @@ def draw_scene(frames, values, colouring, limits, dpi=DEFAULT_DPI):
     axes.set_aspect("equal")
     axes.set_xlabel("x / R")
     axes.set_ylabel("y / R")
-    axes.add_patch(Rectangle((xlo, ylo), xhi - xlo, -ylo, facecolor="0.92", edgecolor="0.45",
-                             hatch="///", linewidth=0))
+    if not on_target(frames):   # a block is drawn as its triangles
+        axes.add_patch(Rectangle((xlo, ylo), xhi - xlo, -ylo, facecolor="0.92", edgecolor="0.45",
+                                 hatch="///", linewidth=0))
     axes.axhline(0.0, color="k", linewidth=1.2)
     axes.set_title(title(frames.record, frames.radius, frames.length_unit), fontsize=10)
     triangles = PolyCollection(frames.positions[0][frames.triangles], array=values[0], cmap=colouring.cmap,

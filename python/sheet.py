@@ -267,16 +267,19 @@ def _oblique(sheet, study):
 
 
 def _trajectories(sheet, study):
-    """One impact per scene, each writing a trajectory every `every` steps (none without the study)."""
+    """One impact per scene, each writing a trajectory every `every` steps, the study's or the
+    scene's own (none without the study)."""
     if study is None:
         return
     from .trajectory import check_every
 
     for entry in study["scenes"]:
         _sweep_keys_only("trajectories", entry)
+        entry = dict(entry)
+        every = entry.pop("every", study["every"])   # a scene's own interval, else the study's
         for fields in expand(entry):
             row = Row("trajectories", row_name(fields), fields, {"study": "trajectories"},
-                      tolerance=_tolerance(study, entry), trajectory=study["every"])
+                      tolerance=_tolerance(study, entry), trajectory=every)
             try:
                 check_every(row.trajectory, row.scene().sample_every)
             except SceneError as error:

@@ -140,3 +140,4 @@ rule extended:
         (paths.figure_files(OUT, 10) + [f"{OUT}/tables/random_network_summary.json"]) if "random_network" in PROFILE else [],
         (paths.figure_files(OUT, 11) + [f"{OUT}/tables/smooth_static_summary.json"]) if SMOOTH else [],
         (paths.figure_files(OUT, 12) + [f"{OUT}/tables/oblique_summary.json"]) if "oblique" in PROFILE else [],
+        lambda wildcards: EXTENDED_TRAJECTORY_OUTPUTS,   # the trajectories of scenes on a target block (rules/trajectories.smk)

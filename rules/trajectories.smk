@@ -5,8 +5,16 @@ from types import SimpleNamespace
 TRAJECTORY_RUN = paths.RUN.format(out=OUT, study="trajectories", name="{name}")
 TRAJECTORY_ROWS = SHEET.select("trajectories")
 TRAJECTORY_NAMES = [row.name for row in TRAJECTORY_ROWS]
-TRAJECTORY_OUTPUTS = [f"{OUT}/{kind}/trajectories/{name}.{ext}" for name in TRAJECTORY_NAMES
-                      for kind, ext in (("tables", "csv"), ("tables", "json"), ("movies", "gif"))]
+
+
+def trajectory_outputs(rows):
+    return [f"{OUT}/{kind}/trajectories/{row.name}.{ext}" for row in rows
+            for kind, ext in (("tables", "csv"), ("tables", "json"), ("movies", "gif"))]
+
+
+# scenes on a target block are beyond the paper: `snakemake -j2 extended` makes them
+TRAJECTORY_OUTPUTS = trajectory_outputs([r for r in TRAJECTORY_ROWS if r.fields.get("target", "wall") == "wall"])
+EXTENDED_TRAJECTORY_OUTPUTS = trajectory_outputs([r for r in TRAJECTORY_ROWS if r.fields.get("target", "wall") != "wall"])
 
 ruleorder: trajectory_impact > impact
 

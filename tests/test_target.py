@@ -121,6 +121,8 @@ def test_the_record_says_when_a_reflected_wave_came_back_during_the_contact():
     (dict(model="A", target="block", temperature=0.01), "takes T = 0"),
     (dict(model="A", target="block", target_width=2.0), "wider than the disk"),
     (dict(model="A", target="block", target_thickness=0.1), r"target_thickness \(model A\) must be in"),
+    (dict(model="A", target="block", target_thickness=0.5), r"0.5 R thick\) is thinner than its contact: at v_n = 0.1 c "
+     r"the Hertz contact reaches 0.629 R"),
     (dict(model="A", target="block", target_decay=50.0), r"target_decay \(model A\) must be in"),
     (dict(model="B", target="block"), "model B has no setting 'target'"),
 ])
@@ -197,3 +199,37 @@ def test_a_disk_site_through_the_blocks_surface_stops_the_deck_with_a_clear_erro
                           "-var", "out", str(tmp_path / "o"), "-log", "none"], capture_output=True, text=True)
     assert run.returncode != 0 and "torn_through" in run.stdout + run.stderr
     assert not (tmp_path / "o.result.txt").exists()
+
+
+def test_a_trajectory_on_the_block_holds_both_bodies_and_changes_nothing(tmp_path):
+    """The dump holds the disk's sites, then the block's; the .npz each body's triangles; the
+    movie shows both and the strain table is the disk's alone. The run is the same to the bit."""
+    import json
+
+    from diskimpact.analysis.strain_table import trajectory_table
+    from diskimpact.cli import main
+    from diskimpact.movie import render
+    from diskimpact.trajectory import read_frames
+
+    flags = ["impact", "--model", "A", "--radius", "4", "--dt", "6.4e-3", "--velocity", "0.1", "--angle", "45",
+             "--target", "block", "--target-width", "6", "--target-thickness", "2"]
+    assert main(flags + ["--out", str(tmp_path / "plain.json")]) == 0
+    record = tmp_path / "block.json"
+    assert main(flags + ["--trajectory", "2000", "--out", str(record)]) == 0
+    plain, traced = (json.loads((tmp_path / f"{name}.json").read_text()) for name in ("plain", "block"))
+    assert traced["cor"] == plain["cor"] and traced["specific"] and traced["steps"] == plain["steps"]
+    settings = plain["specific"]["A"]["settings"]
+    disk, block = settings["n_points"], settings["target_sites"]
+    arrays = np.load(tmp_path / "block.npz")
+    triangles = arrays["trajectory_triangles"]
+    assert len(arrays["trajectory_reference"]) == disk + block
+    in_disk = np.all(triangles < disk, axis=1)
+    assert np.all(np.all(triangles >= disk, axis=1) | in_disk)   # no triangle joins the two bodies
+    assert (~in_disk).sum() == 9 * (24 + 23)   # the 24 x 8 d0 block: 10 rows of 25 and 24 sites, 47 cells between two
+    steps, table = read_frames(tmp_path / "block.dump")
+    assert table.shape[1] == disk + block and steps[0] == 0
+    pushes = table[:, :disk, 8].sum(axis=1)
+    assert pushes.max() > 0 and np.allclose(table[:, disk:, 8].sum(axis=1), -pushes, atol=1e-6 * pushes.max())
+    rows, summary = trajectory_table(record)
+    assert len(rows) == len(steps) and summary["largest_compression"]["min_strain"] < 0
+    assert render(record, tmp_path / "block.gif", max_frames=4).frames == 4

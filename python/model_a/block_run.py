@@ -76,10 +76,8 @@ def interaction_cutoff(decay):
     return (math.log(decay * strength / SMALLEST_PUSH) + TRUNCATION) / decay + 1.0
 
 
-def run_on_block(scene, disk, verbose=False):
-    """(result dict, series dict, final disk positions, settings, units, LAMMPS version) of one
-    impact of `scene` on its target block."""
-    radius = disk.radius
+def scene_block(scene, radius):
+    """The TargetBlock of `scene` (its lattice, size in R and seed; every site held for held_block)."""
     if scene.target_lattice == "random":
         block = build_random_target(scene.target_width * radius, scene.target_thickness * radius, scene.target_seed)
     else:
@@ -87,6 +85,15 @@ def run_on_block(scene, disk, verbose=False):
     if scene.target == HELD:
         block = type(block)(block.width, block.thickness, block.positions, block.bonds, np.ones(block.n_points, bool),
                             block.rest_lengths)
+    return block
+
+
+def run_on_block(scene, disk, verbose=False, trajectory=None):
+    """(result dict, series dict, final disk positions, settings, units, LAMMPS version, block) of
+    one impact of `scene` on its target block. trajectory: a diskimpact.trajectory.TrajectoryRequest
+    (every site, disk then block, in one dump) or None."""
+    radius = disk.radius
+    block = scene_block(scene, radius)
     decay = scene.target_decay
     strength = scene.wall_strength_ratio * decay
     cutoff = interaction_cutoff(decay)
@@ -122,6 +129,8 @@ def run_on_block(scene, disk, verbose=False):
                      "driftmax": repr(float(scene.energy_drift_bound)),
                      "seriesfile": deck_word(f"{prefix}.series.txt"), "resultfile": deck_word(f"{prefix}.result.txt"),
                      "finaldata": deck_word(f"{prefix}.final.data")}
+        if trajectory is not None:
+            variables |= {"trajectory": str(trajectory.every), "trajectoryfile": deck_word(trajectory.path)}
         positions, version = run_deck(DECK, variables, work / "log.lammps", verbose, scene.impact_velocity)
         result = read_result(f"{prefix}.result.txt")
         series = read_series(f"{prefix}.series.txt", SERIES_COLUMNS + ("xcm", "tangential_force"))
@@ -155,4 +164,4 @@ def run_on_block(scene, disk, verbose=False):
                          "max_tangential_force": float(np.max(np.abs(series["tangential_force"])))
                          / (disks.constants(scene.to_dict()).young * radius),
                          "max_surface_tilt": tilt, "surface_tilt_at_peak_force": tilt_at_peak}
-    return result, series, positions, settings, units, version
+    return result, series, positions, settings, units, version, block

@@ -9,6 +9,7 @@ import atexit
 import functools
 import hashlib
 import importlib.metadata
+import math
 from pathlib import Path
 import shutil
 import tempfile
@@ -18,7 +19,7 @@ from ..errors import ContactNotOverError
 from ..models import Knob, RunCost, SceneError
 from ..network import disks
 from ..network.network_model import LATTICE, LATTICE_ANGLE, NETWORK_SEED, RADIUS, SpringNetworkModel, \
-    lattice_trajectory, network_result
+    block_trajectory, lattice_trajectory, network_result
 from ..network.start_gap import gap_for
 from ..trajectory import frame_steps
 from .deck import deck_variables, read_result, read_series, run_deck
@@ -147,13 +148,23 @@ class LatticeModel(SpringNetworkModel):
     def _run_on_block(self, scene, verbose, trajectory):
         from .block_run import run_on_block
 
-        if trajectory is not None:
-            raise SceneError("model A on a target block writes no trajectory yet")
         disk = disks.disk(scene.to_dict())
-        result, series, positions, settings, units, version = run_on_block(scene, disk, verbose)
-        return network_result(scene, disk, result, series, positions, settings, units,
-                              {"lammps": str(version), "lammps_wheel": importlib.metadata.version("lammps")},
-                              results=result.pop("results"))
+        result, series, positions, settings, units, version, block = run_on_block(scene, disk, verbose, trajectory)
+        impact = network_result(scene, disk, result, series, positions, settings, units,
+                                {"lammps": str(version), "lammps_wheel": importlib.metadata.version("lammps")},
+                                results=result.pop("results"))
+        if trajectory is not None:
+            impact.trajectory = block_trajectory(impact, block, len(frame_steps(result["steps"], trajectory.every)),
+                                                 trajectory.every)
+        return impact
+
+    def trajectory_sites(self, scene):
+        """The disk's sites, and on a target block the block's too (its sites at the lattice's
+        density, W H / (sqrt(3)/2), without a build)."""
+        sites = super().trajectory_sites(scene)
+        if scene.target == "wall":
+            return sites
+        return sites + int(scene.target_width * scene.target_thickness * scene.radius ** 2 / (math.sqrt(3) / 2))
 
     def validate(self, scene):
         """The network's checks, and a target block that can hold the impact."""
@@ -164,6 +175,23 @@ class LatticeModel(SpringNetworkModel):
             raise SceneError("model A on a target block takes T = 0 (its start leaves no room for thermal dips yet)")
         if scene.target_width * scene.radius < 2 * scene.radius + 2:
             raise SceneError("the target block must be wider than the disk")
+        contact = contact_half_width(scene)
+        if scene.target_thickness < contact:
+            raise SceneError(f"the target block ({scene.target_thickness:g} R thick) is thinner than its contact: "
+                             f"at v_n = {scene.normal_velocity:.3g} c the Hertz contact reaches {contact:.3g} R "
+                             "(its half-width sqrt(2 R h)): a thicker block (target_thickness)")
+
+
+def contact_half_width(scene):
+    """R: the half-width sqrt(2 R h) of the Hertz contact at the scene's normal speed, h the
+    quasistatic compression of the disk's mass (pi in Y = R = c = 1; R/2 beyond the estimate's reach)."""
+    from ..hertz import quasistatic_compression
+
+    try:
+        compression = quasistatic_compression(scene.normal_velocity, math.pi, disks.constants(scene.to_dict()).poisson)
+    except ValueError:   # faster than the 2D Hertz estimate takes
+        compression = 0.5
+    return math.sqrt(2.0 * compression)
 
 
 MODEL = LatticeModel()

@@ -195,3 +195,14 @@ def lattice_trajectory(impact, frames, every):
     configuration = impact.configuration
     return TrajectorySites(configuration.initial, configuration.triangles,
                            "the lattice's mass points (triangles: the lattice's own)", frames, every)
+
+
+def block_trajectory(impact, block, frames, every):
+    """The TrajectorySites of a run on a target block: the disk's sites (ids 1 .. n), then the
+    block's (diskimpact.network.target), each body's own triangles."""
+    configuration = impact.configuration
+    n = len(configuration.initial)
+    return TrajectorySites(np.vstack((configuration.initial, block.positions)),
+                           np.vstack((configuration.triangles, block.triangles() + n)),
+                           f"the lattice's mass points: the disk's {n} (ids 1 to {n}), then the target block's "
+                           f"{block.n_points} (triangles: each body's own)", frames, every)

@@ -36,6 +36,21 @@ class TargetBlock:
     def n_points(self):
         return len(self.positions)
 
+    def triangles(self):
+        """(K, 3) site indices of the block's triangles, counter-clockwise: its Delaunay triangles
+        whose three edges are all bonds (the triangular lattice's every cell; the random block's
+        Delaunay triangulation is its bonds)."""
+        from scipy.spatial import Delaunay
+
+        cells = Delaunay(self.positions).simplices
+        bonded = {tuple(b) for b in np.sort(self.bonds, axis=1).tolist()}
+        keep = [all(tuple(sorted((int(c[i]), int(c[(i + 1) % 3])))) in bonded for i in range(3)) for c in cells]
+        cells = cells[np.array(keep, bool)]
+        a, b, c = (self.positions[cells[:, k]] for k in range(3))
+        clockwise = (b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0] < 0
+        cells[clockwise] = cells[clockwise][:, [0, 2, 1]]
+        return cells.astype(np.int64)
+
     def surface(self):
         """Indices of the surface row (y = 0), left to right."""
         top = np.flatnonzero(self.positions[:, 1] > -1e-9)
