@@ -1,12 +1,13 @@
 """What one oblique impact on the target block costs at R = 20 (issue 22), in one run.
 
     .venv/bin/python benchmarks/oblique_cost.py [--radius 20] [--angle 45] [--speed 0.1]
-                                                [--out results/bench/oblique_cost.json]
+                                                [--tolerance 1e-3] [--out results/bench/oblique_cost.json]
 
 Model A, T = 0, |v| = speed at `angle` from the normal, on the default block (8R x 2R, k_w = k_d)
-and, for comparison, on the rigid flat wall at the same scene: at the paper's step and at 4 times
-it (the block has no calibration base yet, so --tolerance would run the paper's step). Each run's
-wall seconds, steps, its COR and its point-steps per second (the block's sites counted). One core.
+and, for comparison, on the rigid flat wall at the same scene: at the paper's step, at 4 times it,
+and at the step --tolerance chooses (the block: base A_block_R4; the wall: A_R20; both at the
+normal speed). Each run's wall seconds, steps, its COR and its point-steps per second (the block's
+sites counted), and what the tolerance chose. One core.
 """
 
 import argparse
@@ -21,6 +22,7 @@ for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 from diskimpact.record import git_commit, software_versions  # noqa: E402
 from diskimpact.scene import Scene  # noqa: E402
+from diskimpact.tolerance import choose  # noqa: E402
 
 
 def main():
@@ -28,15 +30,18 @@ def main():
     parser.add_argument("--radius", type=int, default=20)
     parser.add_argument("--angle", type=float, default=45.0)
     parser.add_argument("--speed", type=float, default=0.1)
+    parser.add_argument("--tolerance", default="1e-3")
     parser.add_argument("--out", type=Path, default=Path("results/bench/oblique_cost.json"))
     args = parser.parse_args()
     start = time.perf_counter()
     rows = []
     paper = Scene(model="A", impact_velocity=args.speed, angle=args.angle, radius=args.radius).dt
     for target in ("block", "wall"):
-        for dt in (paper, 4 * paper):
-            scene = Scene(model="A", impact_velocity=args.speed, angle=args.angle, radius=args.radius, dt=dt,
-                          target=target)
+        fields = dict(model="A", impact_velocity=args.speed, angle=args.angle, radius=args.radius, target=target)
+        choice = choose(Scene(**fields), args.tolerance)
+        steps = [(paper, None), (4 * paper, None), (choice.settings.get("dt", paper), choice)]
+        for dt, chosen in steps:
+            scene = Scene(**fields | {"dt": dt})
             begin = time.perf_counter()
             result = scene.spec.run(scene)
             seconds = time.perf_counter() - begin
@@ -44,8 +49,12 @@ def main():
             rows.append({"target": target, "dt": dt, "seconds": seconds, "steps": result.steps, "cor": result.cor,
                          "points": points, "point_steps_per_second": points * result.steps / seconds,
                          "energy_drift_max": result.energy_drift_max,
-                         "waves_returned": result.results.get("waves_returned")})
-            print(f"{target}, dt = {dt:g}: {seconds:.1f} s, {result.steps} steps, COR {result.cor:.5f}", flush=True)
+                         "waves_returned": result.results.get("waves_returned"),
+                         "tolerance": None if chosen is None else {"asked": args.tolerance, "note": chosen.note,
+                                                                    "predicted_error": chosen.predicted_error,
+                                                                    "base": chosen.base}})
+            how = "" if chosen is None else f" (--tolerance {args.tolerance}: {chosen.note})"
+            print(f"{target}, dt = {dt:g}: {seconds:.1f} s, {result.steps} steps, COR {result.cor:.8f}{how}", flush=True)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps({"what": __doc__.split("\n\n")[0], "radius": args.radius, "angle": args.angle,
                                     "speed": args.speed, "rows": rows, "machine": platform.machine(),

@@ -84,6 +84,21 @@ def test_an_impact_on_the_block_conserves_energy_and_leaves_some_in_it():
     assert block.results["target_energy_after"] > 0.01            # 1.8 % of the kinetic energy
     assert block.cor < held.cor                                    # what the block keeps, the disk loses
     assert block.settings["target_sites"] == held.settings["target_sites"] == 5 * 33 + 5 * 32   # 10 rows
+    for run in (held, block):   # the start's energy, accounted for after the impact
+        parts = ("disk_translation_after", "disk_spin_after", "disk_internal_after", "target_energy_after",
+                 "interaction_energy_after", "absorbed_energy_after")
+        assert run.results["absorbed_energy_after"] == pytest.approx(0.0, abs=1e-9)   # no absorber
+        assert sum(run.results[k] for k in parts) == pytest.approx(1.0, abs=1e-6)
+        assert run.results["disk_translation_after"] == pytest.approx(run.cor ** 2, rel=1e-12)
+        assert abs(run.results["energy_balance"]) < 1e-6 and run.results["disk_internal_after"] > 0
+
+
+def test_an_oblique_impact_on_the_block_spins_the_disk_and_its_energy_still_adds_up():
+    _, run = _on("block", 60.0)
+    parts = ("disk_translation_after", "disk_spin_after", "disk_internal_after", "target_energy_after",
+             "interaction_energy_after")
+    assert sum(run.results[k] for k in parts) == pytest.approx(1.0, abs=1e-6)
+    assert run.results["disk_spin_after"] > 0 and run.results["disk_spin_after"] < 1e-3
 
 
 def test_on_the_held_block_the_angle_changes_e_little_and_keeps_the_slip():
@@ -233,3 +248,18 @@ def test_a_trajectory_on_the_block_holds_both_bodies_and_changes_nothing(tmp_pat
     rows, summary = trajectory_table(record)
     assert len(rows) == len(steps) and summary["largest_compression"]["min_strain"] < 0
     assert render(record, tmp_path / "block.gif", max_frames=4).frames == 4
+
+
+def test_an_absorber_takes_the_waves_energy_and_keeps_it_in_the_balance():
+    """A damped zone 1R wide inside the held sides and bottom of a 8R x 3R block: the energy it
+    takes is in the balance (fix langevin at T = 0, tally yes), and what it takes is the waves'."""
+    _, plain = _on("block", 0.0, target_thickness=3.0)
+    scene, damped = _on("block", 0.0, target_thickness=3.0, target_absorber=1.0)
+    parts = ("disk_translation_after", "disk_spin_after", "disk_internal_after", "target_energy_after",
+             "interaction_energy_after", "absorbed_energy_after")
+    assert sum(damped.results[k] for k in parts) == pytest.approx(1.0, abs=1e-6)
+    assert abs(damped.energy_drift_max) < 1e-6
+    assert damped.results["absorbed_energy_after"] > 1e-3 and damped.settings["target_absorber_sites"] > 0
+    assert plain.settings["target_absorber_sites"] == 0
+    with pytest.raises(SceneError, match="leaves no undamped block under the contact"):
+        Scene(impact_velocity=0.1, target="block", target_absorber=2.0, **FAST_BLOCK)

@@ -108,8 +108,9 @@ def run_on_block(scene, disk, verbose=False, trajectory=None):
     with tempfile.TemporaryDirectory(prefix="diskimpact-A-block-") as scratch:
         work = Path(scratch)
         datafile = work / "disk_and_block.data"
+        absorbing = block.absorbing(scene.target_absorber * radius)
         datafile.write_text(target_data_text(disk, lift, block, scene.target_stiffness, float(scene.bond_quartic),
-                                             upstream))
+                                             upstream, absorbing))
         prefix = work / "impact"
         surface = block.surface()
         first = disk.n_points + 1
@@ -128,7 +129,8 @@ def run_on_block(scene, disk, verbose=False, trajectory=None):
                      "every": str(scene.sample_every), "maxsteps": str(scene.max_steps),
                      "driftmax": repr(float(scene.energy_drift_bound)),
                      "seriesfile": deck_word(f"{prefix}.series.txt"), "resultfile": deck_word(f"{prefix}.result.txt"),
-                     "finaldata": deck_word(f"{prefix}.final.data")}
+                     "finaldata": deck_word(f"{prefix}.final.data"),
+                     "absorb": repr(float(scene.target_absorber_time)) if absorbing.any() else "0"}
         if trajectory is not None:
             variables |= {"trajectory": str(trajectory.every), "trajectoryfile": deck_word(trajectory.path)}
         positions, version = run_deck(DECK, variables, work / "log.lammps", verbose, scene.impact_velocity)
@@ -142,6 +144,7 @@ def run_on_block(scene, disk, verbose=False, trajectory=None):
     # the block's c_l, its network's (sqrt(9/8) for the triangular lattice), springs k_w/k_d times stiffer
     longitudinal = disks.CONSTANTS[scene.target_lattice].longitudinal_speed * math.sqrt(scene.target_stiffness)
     settings = {"gap": lift, "target_sites": block.n_points, "target_held_sites": int(block.held.sum()),
+                "target_absorber_sites": int(absorbing.sum()),
                 "target_width_d0": block.width, "target_thickness_d0": block.thickness,
                 "interaction": "V0 exp(-a r) between every disk and block site closer than the cutoff, shifted to 0 there",
                 "interaction_strength": strength, "interaction_cutoff": cutoff,
@@ -149,16 +152,32 @@ def run_on_block(scene, disk, verbose=False, trajectory=None):
                 "contact_over": "v_cm > 0, disk-block energy below gap_tolerance m v^2/2 per disk site",
                 "integrator": "velocity Verlet (LAMMPS fix nve)", "deck": DECK.name,
                 "deck_sha256": hashlib.sha256(DECK.read_bytes()).hexdigest()}
-    units = {"gap": "d0", "target_sites": "sites", "target_held_sites": "sites", "target_width_d0": "d0",
+    units = {"gap": "d0", "target_sites": "sites", "target_held_sites": "sites", "target_absorber_sites": "sites", "target_width_d0": "d0",
              "target_thickness_d0": "d0", "interaction_strength": "kappa d0^2", "interaction_cutoff": "d0",
              "wave_return_time": "sqrt(m / kappa)", "target_energy_after": "initial kinetic energy",
-             "interaction_energy_after": "initial kinetic energy", "max_tangential_force": "Y R",
+             "interaction_energy_after": "initial kinetic energy", "absorbed_energy_after": "initial kinetic energy",
+             "disk_translation_after": "initial kinetic energy",
+             "disk_spin_after": "initial kinetic energy", "disk_internal_after": "initial kinetic energy (kinetic "
+             "beside the centre's and the spin's, and spring)", "energy_balance": "start energy",
+             "max_tangential_force": "Y R",
              "max_surface_tilt": "degrees", "surface_tilt_at_peak_force": "degrees", "waves_returned": "1 if the contact outlasted "
              "the wave return time"}
     contact = contact_time(series["time"], series["force"])
     tilt, tilt_at_peak = surface_tilts(frames, series, radius)
-    result["results"] = {"target_energy_after": result.pop("block_energy") / kinetic,
-                         "interaction_energy_after": result.pop("interaction_energy") / kinetic,
+    # where the start's energy went: the disk's motion (its centre's, its spin's, the rest of its
+    # kinetic energy), its springs, the block, the interface; their sum against the start is the drift
+    mass = float(disk.n_points)
+    centre = 0.5 * mass * (result["vx_after"] ** 2 + (result["cor"] * v) ** 2)
+    spin = result.pop("disk_spin")
+    disk_energy = result.pop("disk_kinetic") + result.pop("disk_bond")
+    block_energy, interface = result.pop("block_energy"), result.pop("interaction_energy")
+    start, end = result.pop("start_energy"), result.pop("total_energy")
+    absorbed = end - (disk_energy + block_energy + interface)   # the absorber's take (fix_modify energy yes keeps it in etot)
+    result["results"] = {"target_energy_after": block_energy / kinetic, "interaction_energy_after": interface / kinetic,
+                         "absorbed_energy_after": absorbed / kinetic,
+                         "disk_translation_after": centre / kinetic, "disk_spin_after": spin / kinetic,
+                         "disk_internal_after": (disk_energy - centre - spin) / kinetic,
+                         "energy_balance": (end - start) / start,
                          # a wave from the contact reflected at a held edge came back before it ended
                          "waves_returned": int(contact > settings["wave_return_time"]),
                          "max_tangential_force": float(np.max(np.abs(series["tangential_force"])))

@@ -67,11 +67,12 @@ def _digest(array):
     return [hashlib.sha256(array.tobytes()).hexdigest(), array.shape, array.dtype.str]
 
 
-def target_data_text(disk, lift, block, stiffness_ratio, quartic=0.0, upstream=0.0):
+def target_data_text(disk, lift, block, stiffness_ratio, quartic=0.0, upstream=0.0, absorbing=None):
     """The data file of impact_target_A.lmp: the disk (atom type 1, molecule 1) with its lowest site
-    `lift` d0 above the block's surface (y = 0), its centre at x = `upstream`, and the block (type 2, and type 3 for its held
-    sites; molecule 2); the disk's bond types (disk_springs) and the block's after them, its
+    `lift` d0 above the block's surface (y = 0), its centre at x = `upstream`, and the block (type 2, type 3 for its held
+    sites and type 4 for its damped ones, `absorbing` (N,) bool; molecule 2); the disk's bond types (disk_springs) and the block's after them, its
     spring constant k_w = stiffness_ratio kappa, one type per rest length (d0 for the triangular block)."""
+    absorbing = np.zeros(block.n_points, bool) if absorbing is None else absorbing
     disk_types, coefficients, style = disk_springs(disk, quartic)
     block_types, block_coefficients, _ = spring_types(block.rest_lengths, len(block.bonds),
                                                       stiffness_ratio * units.LAMMPS_BOND_K, stiffness_ratio * quartic)
@@ -81,18 +82,19 @@ def target_data_text(disk, lift, block, stiffness_ratio, quartic=0.0, upstream=0
     low, high = everything.min(axis=0), everything.max(axis=0)
     lines = [f"LAMMPS data file: diskimpact model A disk, R = {disk.radius} d0, on a block "
              f"{block.width:g} x {block.thickness:g} d0, k_w/k_d = {stiffness_ratio:g}", "",
-             f"{len(everything)} atoms", f"{len(disk.bonds) + len(block.bonds)} bonds", "3 atom types",
+             f"{len(everything)} atoms", f"{len(disk.bonds) + len(block.bonds)} bonds", "4 atom types",
              f"{len(coefficients) + len(block_coefficients)} bond types", "",
              f"{low[0] - 1.0:.6f} {high[0] + 1.0:.6f} xlo xhi", f"{low[1] - 1.0:.6f} {high[1] + 10.0:.6f} ylo yhi",
-             "-0.5 0.5 zlo zhi", "", "Masses", "", "1 1.0", "2 1.0", "3 1.0", "",
+             "-0.5 0.5 zlo zhi", "", "Masses", "", "1 1.0", "2 1.0", "3 1.0", "4 1.0", "",
              f"Bond Coeffs # {style}", ""]
     lines += [f"{n} " + " ".join(repr(float(c)) for c in values)
               for n, values in enumerate(list(coefficients) + block_coefficients, 1)]
     lines += ["", "Atoms # bond", ""]
     lines += [f"{n} 1 1 {x:.15g} {y:.15g} 0.0" for n, (x, y) in enumerate(points.tolist(), 1)]
     first = disk.n_points + 1
-    lines += [f"{first + k} 2 {3 if held else 2} {x:.15g} {y:.15g} 0.0"
-              for k, ((x, y), held) in enumerate(zip(block.positions.tolist(), block.held.tolist()))]
+    lines += [f"{first + k} 2 {3 if held else 4 if damped else 2} {x:.15g} {y:.15g} 0.0"
+              for k, ((x, y), held, damped) in enumerate(zip(block.positions.tolist(), block.held.tolist(),
+                                                             absorbing.tolist()))]
     lines += ["", "Bonds", ""]
     bonds = [(int(t), int(i) + 1, int(j) + 1) for t, (i, j) in zip(disk_types, disk.bonds)]
     bonds += [(int(t), int(i) + first, int(j) + first) for t, (i, j) in zip(block_type, block.bonds)]

@@ -61,6 +61,11 @@ class LatticeModel(SpringNetworkModel):
         Knob("target_decay", 3.0, "1 / d0", "target block: a of the disk-block repulsion V0 exp(-a r) per site "
              "pair, V0 = wall_strength_ratio a (a <= 3 keeps the lattice's surface smooth: "
              "benchmarks/target_surface.py)", minimum=1.0, maximum=10.0),
+        Knob("target_absorber", 0.0, "R", "target block: the width of a damped zone inside its held sides and "
+             "bottom (0: none), its sites slowed by viscous damping (LAMMPS fix langevin at T = 0, the energy it "
+             "takes kept in the balance) to absorb the waves that would come back", minimum=0.0, maximum=10.0),
+        Knob("target_absorber_time", 10.0, "sqrt(m / kappa)", "target block, absorber: its damping time "
+             "(the damping rate's inverse)", minimum=0.01, maximum=1e6),
     )
     inputs = ("lammps_inputs/impact_A.lmp", "lammps_inputs/impact_target_A.lmp")
     # benchmarks/run_cost.py: R = 4 to 30 at T = 0 (LAMMPS, its wall table, the sampling in Python)
@@ -175,6 +180,10 @@ class LatticeModel(SpringNetworkModel):
             raise SceneError("model A on a target block takes T = 0 (its start leaves no room for thermal dips yet)")
         if scene.target_width * scene.radius < 2 * scene.radius + 2:
             raise SceneError("the target block must be wider than the disk")
+        if scene.target_absorber > 0 and (2 * scene.target_absorber >= scene.target_width
+                                          or scene.target_absorber >= scene.target_thickness - contact_half_width(scene)):
+            raise SceneError(f"the target block's absorber ({scene.target_absorber:g} R) leaves no undamped block "
+                             "under the contact: a narrower absorber or a larger block")
         contact = contact_half_width(scene)
         if scene.target_thickness < contact:
             raise SceneError(f"the target block ({scene.target_thickness:g} R thick) is thinner than its contact: "

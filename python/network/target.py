@@ -36,6 +36,13 @@ class TargetBlock:
     def n_points(self):
         return len(self.positions)
 
+    def absorbing(self, width):
+        """(N,) bool: the moving sites within `width` (d0) of the held sides or bottom, a damped
+        zone that takes the waves before they come back (none for width 0)."""
+        x, y = self.positions.T
+        near = (x - x.min() <= width) | (x.max() - x <= width) | (y - y.min() <= width)
+        return near & ~self.held & (width > 0)
+
     def triangles(self):
         """(K, 3) site indices of the block's triangles, counter-clockwise: its Delaunay triangles
         whose three edges are all bonds (the triangular lattice's every cell; the random block's
