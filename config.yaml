@@ -202,9 +202,9 @@ calibration:                    # table: where it is written (default results/ca
       scene: {model: A, radius: 4, target: block, target_stiffness: 2.0}
       velocities: [0.01, 0.03, 0.1, 0.2]
       ladders:
-        - knob: dt
+        - knob: dt                        # the soft interface (a = 3/d0): 16x the paper's step is within 1e-7 of the COR
           reference: 8.0e-4
-          values: [1.6e-3, 3.2e-3, 6.4e-3, 1.28e-2, 2.56e-2]
+          values: [1.6e-3, 3.2e-3, 6.4e-3, 1.28e-2, 2.56e-2, 5.12e-2, 8.0e-2]
           tunable: true
     - name: A_R40                         # figure 3's disks: the contact time at R = 40 (R = 20's does not carry over)
       scene: {model: A, radius: 40}
