@@ -95,10 +95,11 @@ profiles:
     oblique:                       # figure 12, beyond the paper (`snakemake -j2 extended`): oblique impacts on a block
       velocity: 0.1                # |v|, c (Kuninaka and Hayakawa's); each also runs head-on at |v| cos(psi)
       normal_velocity: 0.05        # and a second series at this normal speed, |v| = v_n / cos(psi)
-      tan_angles: [0, 0.5, 1, 2, 3, 5, 10]   # tan 10 starts 77 d0 upstream (R = 4): a block 45R wide holds it (docs/models.md)
+      tan_angles: [0, 0.5, 1, 2, 3, 4, 5, 6, 7, 8, 10]   # tan 10 starts 77 d0 upstream (R = 4): a block 45R wide holds it (docs/models.md)
       models:                      # 45R x 12R: no wave back under the disk before a 0.1c head-on contact ends (docs/models.md)
         - {model: A, radius: 4, dt: 6.4e-3, target: block, target_width: 45, target_thickness: 12, target_stiffness: [0.5, 2.0]}
-        - {model: A, radius: 4, dt: 6.4e-3, target: held_block, target_width: 45, target_thickness: 12, normal_velocity: null}
+        - {model: A, radius: 4, dt: 6.4e-3, target: held_block, target_width: 45, target_thickness: 12, normal_velocity: null,
+           tan_angles: [0, 0.5, 1, 2, 3, 5, 10]}
         - {model: A, radius: 4, dt: 6.4e-3, target: block, target_lattice: random, target_seed: [1, 2, 3, 4, 5],   # five networks: the spread
            target_width: 20, target_thickness: 12, target_stiffness: 2.0, tan_angles: [0, 1, 2, 3], normal_velocity: null}
     smooth_static:                 # figure 11, beyond the paper (`snakemake -j2 extended`): the static law on smooth rims

@@ -141,6 +141,15 @@ def oblique_summary(rows):
     return summary
 
 
+def short_labels(labels):
+    """{label: the label without the words every label shares} ('A R4 dt=0.0064 target=block
+    target_stiffness=0.5' beside '... =2': 'target_stiffness=0.5'), for a legend that fits."""
+    words = [label.removesuffix(NORMAL_SUFFIX).split() for label in labels]
+    shared = set.intersection(*(set(w) for w in words)) if words else set()
+    return {label: " ".join(w for w in split if w not in shared) or label.removesuffix(NORMAL_SUFFIX)
+            for label, split in zip(labels, words)}
+
+
 def figure_oblique(rows, png_path):
     """Figure 12: (a) e against tan(psi) at one |v| (solid), the head-on e at the same normal speed
     (dashed), e = 1; (b) e at one normal speed (solid) and its head-on e (dashed); (c) the excess
@@ -158,12 +167,16 @@ def figure_oblique(rows, png_path):
         by_family = {}
         for label in groups(rows):
             by_family.setdefault(label.removesuffix(NORMAL_SUFFIX), len(by_family))
+        measured = [p["excess"] for members in groups(rows).values() for p in group_table(list(members.values()))]
+        short = short_labels(list(groups(rows)))
+        shared = sorted(set.intersection(*(set(k.removesuffix(NORMAL_SUFFIX).split()) for k in short)) if short else [],
+                        key=lambda w: next(k for k in short).split().index(w))
         for label, members in groups(rows).items():
             points = group_table(list(members.values()))
             normal = label.endswith(NORMAL_SUFFIX)
             colour = colours[by_family[label.removesuffix(NORMAL_SUFFIX)] % len(colours)]
             marker = "s" if normal else "o"
-            shown = label + (f" ({len(members)} seeds)" if len(members) > 1 else "")
+            shown = short[label] + (f" ({len(members)} seeds)" if len(members) > 1 else "")
             t = [p["tan_angle"] for p in points]
 
             def line(ax, column, style="-", **options):
@@ -185,14 +198,19 @@ def figure_oblique(rows, png_path):
             ax.set_ylabel(r"normal COR $e = -v_n'/v_n$")
             ax.set_title(what, fontsize=9)
             ax.legend(fontsize=6)
+        if measured:   # the measured excess sets the scale; the theory may leave it (said in the title)
+            span = max(measured) - min(measured)
+            ax_excess.set_ylim(min(measured) - 0.3 * span - 1e-3, max(measured) + 0.3 * span + 1e-3)
         ax_excess.axhline(0.0, color="k", lw=0.6)
         ax_excess.set_xlabel(r"$\tan\psi$")
         ax_excess.set_ylabel(r"$e - e_{\mathrm{head-on}}(v_n)$")
-        ax_excess.set_title("what the angle adds (circles: one $|v|$, squares: one $v_n$); dotted: tilt theory "
-                            "with the measured tilt", fontsize=8)
+        ax_excess.set_title("what the angle adds (circles: one $|v|$, squares: one $v_n$);\ndotted: tilt theory "
+                            "with the measured tilt (off the scale where it leaves it)", fontsize=8)
         ax_slip.axhline(-1.0, color="k", lw=0.6)
         ax_slip.set_xlabel(r"$\tan\psi$")
         ax_slip.set_ylabel(r"$\beta$ of the contact point (solid; $-1$: smooth)")
         ax_spin.set_ylabel(r"spin $\omega' R/|v|$ (open)")
         ax_slip.set_title("the contact point's slip and the spin", fontsize=9)
+        if shared:
+            fig.suptitle("every curve: " + " ".join(shared), fontsize=9)
         save(fig, png_path, rows)
