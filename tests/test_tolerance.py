@@ -251,3 +251,26 @@ def test_the_random_networks_calibration_covers_every_network_and_only_random_on
     triangular = tolerance.choose(random.with_(lattice="triangular", network_seed=1), tolerance.parse_tolerance("1e-4"))
     assert triangular.base == "A_R20"
     assert tolerance.choose(random.with_(radius=10), tolerance.parse_tolerance("1e-4")).fallback
+
+
+def test_an_oblique_scene_is_calibrated_at_its_normal_speed(table):
+    """A base is calibrated head-on: an oblique scene takes its step at v_n = |v| cos(psi). At
+    |v| = 0.2c and 60 degrees v_n is 0.1c, where dt 0.0512 is off by 3e-3, so a bound of 1e-2 takes
+    0.08 (1e-4 there); head-on at 0.2c is outside the calibrated velocities."""
+    oblique = tolerance.choose(scene(impact_velocity=0.2, angle=60.0), "1e-2", table)
+    assert oblique.calibrated_velocities == [0.1] and oblique.settings == {"dt": 0.08}
+    assert tolerance.choose(scene(impact_velocity=0.2), "1e-2", table).fallback
+
+
+def test_a_block_calibration_covers_other_block_sizes_and_softer_blocks_only(tmp_path):
+    rows = [_row(v, dt, 1e-7, 0.1 if dt > 0.01 else 1.0, radius=4) | {"base": "A_block_R4",
+                                                  "base_scene": json.dumps({"radius": 4, "target": "block",
+                                                                            "target_stiffness": 2.0})}
+            for v in (0.01, 0.1) for dt in (1.6e-3, 0.08)]
+    table = _write(tmp_path / "calibration.csv", rows)
+    block = dict(model="A", radius=4, impact_velocity=0.05, target="block")
+    wide = tolerance.choose(Scene(**block, target_width=45.0, target_thickness=12.0, target_stiffness=0.5), "1e-3", table)
+    assert wide.settings == {"dt": 0.08} and wide.base == "A_block_R4"
+    assert tolerance.choose(Scene(**block, target_stiffness=3.0), "1e-3", table).fallback      # stiffer than calibrated
+    assert tolerance.choose(Scene(**block | {"target": "held_block"}), "1e-3", table).fallback
+    assert tolerance.choose(Scene(model="A", radius=4, impact_velocity=0.05), "1e-3", table).fallback   # the flat wall
