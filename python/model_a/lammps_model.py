@@ -184,7 +184,8 @@ class LatticeModel(SpringNetworkModel):
                                           or scene.target_absorber >= scene.target_thickness - contact_half_width(scene)):
             raise SceneError(f"the target block's absorber ({scene.target_absorber:g} R) leaves no undamped block "
                              "under the contact: a narrower absorber or a larger block")
-        contact = contact_half_width(scene)
+        # the half-width is at most R (sqrt(2 R h) with h <= R/2): a block 1R thick or more needs no Hertz estimate
+        contact = contact_half_width(scene) if scene.target_thickness < 1.0 else 0.0
         if scene.target_thickness < contact:
             raise SceneError(f"the target block ({scene.target_thickness:g} R thick) is thinner than its contact: "
                              f"at v_n = {scene.normal_velocity:.3g} c the Hertz contact reaches {contact:.3g} R "
