@@ -236,11 +236,19 @@ def on_target(frames):
 
 def view_limits(frames):
     """((xlo, xhi), (ylo, yhi)) in R holding every site of the disk in every frame and the wall
-    below (a target block: TARGET_DEPTH of it), widened to VIEW_ASPECT (the frame's free width:
+    below (on a target block: the disk during its contact with 1R around it, and TARGET_DEPTH of
+    the block: a grazing disk glides far), widened to VIEW_ASPECT (the frame's free width:
     room for the force inset beside the disk)."""
     disk = frames.positions[:, :disk_sites(frames)]
-    low = disk.min(axis=(0, 1)) - VIEW_MARGIN
-    high = disk.max(axis=(0, 1)) + VIEW_MARGIN
+    if on_target(frames):   # a long glide: the view holds the contact (the force above 1e-3 of its peak) and 1R
+        force = np.interp(frames.times, frames.series_time, frames.series_force)
+        touching = force > 1e-3 * frames.series_force.max()
+        disk = disk[touching] if touching.any() else disk
+        low = disk.min(axis=(0, 1)) - np.array([1.0, VIEW_MARGIN])
+        high = disk.max(axis=(0, 1)) + np.array([1.0, 1.0])
+    else:
+        low = disk.min(axis=(0, 1)) - VIEW_MARGIN
+        high = disk.max(axis=(0, 1)) + VIEW_MARGIN
     ylo, yhi = -(TARGET_DEPTH if on_target(frames) else WALL_DEPTH), float(high[1])
     centre = 0.5 * float(low[0] + high[0])
     half_width = max(0.5 * float(high[0] - low[0]), 0.5 * VIEW_ASPECT * (yhi - ylo))
@@ -252,7 +260,8 @@ def title(record, radius, length_unit):
     spec = models.get(record.model)
     params = record.params
     angle = float(params.get("angle", 0.0))
-    return (f"{record.model_label} ({spec.curve_label(params)}): R = {radius:g} {length_unit}, "
+    label = spec.curve_label(params)
+    return (f"{record.model_label} ({label}):" + ("\n" if len(label) > 40 else " ") + f"R = {radius:g} {length_unit}, "
             f"v = {params['impact_velocity']:g} c" + (f" at {angle:.3g} deg" if angle else "")
             + f", T = {params['temperature']:g} T0")
 
