@@ -286,7 +286,8 @@ def draw_scene(frames, values, colouring, limits, dpi=DEFAULT_DPI):
         axes.add_patch(Rectangle((xlo, ylo), xhi - xlo, -ylo, facecolor="0.92", edgecolor="0.45",
                                  hatch="///", linewidth=0))
     axes.axhline(0.0, color="k", linewidth=1.2)
-    axes.set_title(title(frames.record, frames.radius, frames.length_unit), fontsize=10)
+    heading = title(frames.record, frames.radius, frames.length_unit)
+    axes.set_title(heading, fontsize=10 if max(map(len, heading.splitlines())) <= 70 else 7.5)   # a long label still fits
     triangles = PolyCollection(frames.positions[0][frames.triangles], array=values[0], cmap=colouring.cmap,
                                clim=limits, edgecolors="face", linewidths=0.2, antialiased=False)
     axes.add_collection(triangles)
