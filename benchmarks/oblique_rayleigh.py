@@ -43,7 +43,7 @@ def one(job):
     begin = time.perf_counter()
     result = scene.spec.run(scene)
     return {"tan_angle": tangent, "tangential_velocity": scene.tangential_velocity, "cor": result.cor,
-            "tangential_cor": result.results["tangential_cor"], "spin": result.results["spin"],
+            "tangential_cor": result.results.get("tangential_cor", -1.0), "spin": result.results.get("spin", 0.0),
             "surface_tilt_at_peak_force": result.results["surface_tilt_at_peak_force"],
             "target_energy_after": result.results["target_energy_after"],
             "energy_drift_max": result.energy_drift_max, "seconds": time.perf_counter() - begin}
