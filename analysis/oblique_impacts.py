@@ -141,13 +141,19 @@ def oblique_summary(rows):
     return summary
 
 
+def shared_words(labels):
+    """The words every label has (NORMAL_SUFFIX aside), in the first label's order."""
+    words = [label.removesuffix(NORMAL_SUFFIX).split() for label in labels]
+    common = set.intersection(*(set(w) for w in words)) if words else set()
+    return [w for w in words[0] if w in common] if words else []
+
+
 def short_labels(labels):
     """{label: the label without the words every label shares} ('A R4 dt=0.0064 target=block
     target_stiffness=0.5' beside '... =2': 'target_stiffness=0.5'), for a legend that fits."""
-    words = [label.removesuffix(NORMAL_SUFFIX).split() for label in labels]
-    shared = set.intersection(*(set(w) for w in words)) if words else set()
-    return {label: " ".join(w for w in split if w not in shared) or label.removesuffix(NORMAL_SUFFIX)
-            for label, split in zip(labels, words)}
+    shared = set(shared_words(labels))
+    return {label: " ".join(w for w in label.removesuffix(NORMAL_SUFFIX).split() if w not in shared)
+            or label.removesuffix(NORMAL_SUFFIX) for label in labels}
 
 
 def figure_oblique(rows, png_path):
@@ -164,15 +170,13 @@ def figure_oblique(rows, png_path):
         (ax_total, ax_normal), (ax_excess, ax_slip) = axes
         ax_spin = ax_slip.twinx()
         colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        grouped = {label: (members, group_table(list(members.values()))) for label, members in groups(rows).items()}
         by_family = {}
-        for label in groups(rows):
+        for label in grouped:
             by_family.setdefault(label.removesuffix(NORMAL_SUFFIX), len(by_family))
-        measured = [p["excess"] for members in groups(rows).values() for p in group_table(list(members.values()))]
-        short = short_labels(list(groups(rows)))
-        shared = sorted(set.intersection(*(set(k.removesuffix(NORMAL_SUFFIX).split()) for k in short)) if short else [],
-                        key=lambda w: next(k for k in short).split().index(w))
-        for label, members in groups(rows).items():
-            points = group_table(list(members.values()))
+        measured = [p["excess"] for _, points in grouped.values() for p in points]
+        short, shared = short_labels(list(grouped)), shared_words(list(grouped))
+        for label, (members, points) in grouped.items():
             normal = label.endswith(NORMAL_SUFFIX)
             colour = colours[by_family[label.removesuffix(NORMAL_SUFFIX)] % len(colours)]
             marker = "s" if normal else "o"

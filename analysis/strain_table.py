@@ -31,7 +31,7 @@ import numpy as np
 from diskimpact import models
 from diskimpact.contact import CONTACT_FORCE_FRACTION
 from diskimpact.record.side_files import read_dump, read_series, side_path
-from diskimpact.trajectory import RERUN, WALL_FORCE_COLUMN
+from diskimpact.trajectory import RERUN, WALL_FORCE_COLUMN, disk_sites
 
 from .base import UnreadableRecord, read_record
 from diskimpact.strain import edge_strains, triangle_edges, triangle_strains
@@ -57,7 +57,7 @@ class RunTrajectory:
     triangles: np.ndarray
     masses: np.ndarray
     radius: float
-    dumped: int = 0      # sites in the dump: more than the disk's on a target block (its sites follow the disk's)
+    dumped: int          # sites in the dump: more than the disk's on a target block (its sites follow the disk's)
 
     def universe(self):
         """The dump as an MDAnalysis Universe (positions sorted by id, time in the model's unit)."""
@@ -80,9 +80,8 @@ def open_trajectory(record_path):
     read_dump(record_path, record, arrays)
     radius = models.get(record.model).disk_radius(record.params)
     reference, triangles, masses = (arrays[f"trajectory_{k}"] for k in ("reference", "triangles", "masses"))
-    dumped = len(reference)
-    if record.params.get("target", "wall") != "wall":   # the table is the disk's: the block's sites left out
-        disk = int(record.settings["n_points"])
+    dumped, disk = len(reference), disk_sites(record, len(reference))   # the table is the disk's alone
+    if disk < dumped:
         reference, masses = reference[:disk], masses[:disk]
         triangles = triangles[np.all(triangles < disk, axis=1)]
     return RunTrajectory(record, side_path(record_path, record, "trajectory", RERUN), reference, triangles, masses,
@@ -96,9 +95,9 @@ class TrajectoryStrain(AnalysisBase):
     def __init__(self, trajectory, rings=RINGS, contact_fraction=CONTACT_FORCE_FRACTION, **kwargs):
         self.universe = trajectory.universe()
         super().__init__(self.universe.trajectory, **kwargs)
-        if self.universe.atoms.n_atoms != (trajectory.dumped or len(trajectory.reference)):
+        if self.universe.atoms.n_atoms != trajectory.dumped:
             raise UnreadableRecord(f"{trajectory.dump}: {self.universe.atoms.n_atoms} sites, its record's .npz "
-                                   f"has {trajectory.dumped or len(trajectory.reference)}")
+                                   f"has {trajectory.dumped}")
         self.trajectory, self.rings, self.contact_fraction = trajectory, rings, contact_fraction
 
     def _prepare(self):

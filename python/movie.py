@@ -29,6 +29,7 @@ import numpy as np
 from . import models
 from .output_files import staged
 from .strain import triangle_strains
+from .trajectory import disk_sites as trajectory_disk_sites
 from .record import RecordError, load_record
 from .record.side_files import read_dump, read_series
 
@@ -223,11 +224,8 @@ def colour_limits(values, colouring):
 
 
 def disk_sites(frames):
-    """How many of the frames' sites are the disk's: all, or on a target block the first
-    n_points (the block's follow them, diskimpact.network.network_model.block_trajectory)."""
-    if frames.record.params.get("target", "wall") == "wall":
-        return frames.positions.shape[1]
-    return int(frames.record.settings["n_points"])
+    """How many of the frames' sites are the disk's (diskimpact.trajectory.disk_sites)."""
+    return trajectory_disk_sites(frames.record, frames.positions.shape[1])
 
 
 def on_target(frames):

@@ -63,6 +63,15 @@ class TrajectorySites:
     masses: np.ndarray | None = None
 
 
+def disk_sites(record, sites):
+    """How many of a trajectory's `sites` (its dump's, in id order) are the disk's: all of them, or
+    on a target block the first n_points (the block's follow them,
+    diskimpact.network.network_model.block_trajectory)."""
+    if record.params.get("target", "wall") == "wall":
+        return sites
+    return int(record.settings["n_points"])
+
+
 def frame_steps(steps, every):
     """The steps at which a run of `steps` steps writes a frame: 0, every, 2 every, ..., steps."""
     written = list(range(0, steps + 1, every))

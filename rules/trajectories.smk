@@ -4,7 +4,6 @@ from types import SimpleNamespace
 
 TRAJECTORY_RUN = paths.RUN.format(out=OUT, study="trajectories", name="{name}")
 TRAJECTORY_ROWS = SHEET.select("trajectories")
-TRAJECTORY_NAMES = [row.name for row in TRAJECTORY_ROWS]
 
 
 def trajectory_outputs(rows):

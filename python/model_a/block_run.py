@@ -172,7 +172,7 @@ def run_on_block(scene, disk, verbose=False, trajectory=None):
     disk_energy = result.pop("disk_kinetic") + result.pop("disk_bond")
     block_energy, interface = result.pop("block_energy"), result.pop("interaction_energy")
     start, end = result.pop("start_energy"), result.pop("total_energy")
-    absorbed = end - (disk_energy + block_energy + interface)   # the absorber's take (fix_modify energy yes keeps it in etot)
+    absorbed = end - (disk_energy + block_energy + interface)   # the absorber's take (the deck adds its tally to etot)
     result["results"] = {"target_energy_after": block_energy / kinetic, "interaction_energy_after": interface / kinetic,
                          "absorbed_energy_after": absorbed / kinetic,
                          "disk_translation_after": centre / kinetic, "disk_spin_after": spin / kinetic,

@@ -180,12 +180,13 @@ class LatticeModel(SpringNetworkModel):
             raise SceneError("model A on a target block takes T = 0 (its start leaves no room for thermal dips yet)")
         if scene.target_width * scene.radius < 2 * scene.radius + 2:
             raise SceneError("the target block must be wider than the disk")
+        # the half-width is at most R (sqrt(2 R h) with h <= R/2): a block 1R thick or more without an
+        # absorber needs no Hertz estimate (nor scipy)
+        contact = contact_half_width(scene) if scene.target_thickness < 1.0 or scene.target_absorber > 0 else 0.0
         if scene.target_absorber > 0 and (2 * scene.target_absorber >= scene.target_width
-                                          or scene.target_absorber >= scene.target_thickness - contact_half_width(scene)):
+                                          or scene.target_absorber >= scene.target_thickness - contact):
             raise SceneError(f"the target block's absorber ({scene.target_absorber:g} R) leaves no undamped block "
                              "under the contact: a narrower absorber or a larger block")
-        # the half-width is at most R (sqrt(2 R h) with h <= R/2): a block 1R thick or more needs no Hertz estimate
-        contact = contact_half_width(scene) if scene.target_thickness < 1.0 else 0.0
         if scene.target_thickness < contact:
             raise SceneError(f"the target block ({scene.target_thickness:g} R thick) is thinner than its contact: "
                              f"at v_n = {scene.normal_velocity:.3g} c the Hertz contact reaches {contact:.3g} R "
